@@ -1,0 +1,23 @@
+# Warnings, sanitizers and the compiler launcher, applied to every somod target
+# through the somod_options interface library.
+add_library(somod_options INTERFACE)
+add_library(somod::options ALIAS somod_options)
+
+target_compile_options(somod_options INTERFACE
+  -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wold-style-cast
+  -Wcast-align -Woverloaded-virtual -Wconversion -Wsign-conversion
+  -Wnull-dereference -Wdouble-promotion -Wformat=2 -Wimplicit-fallthrough)
+if(SOMOD_WARNINGS_AS_ERRORS)
+  target_compile_options(somod_options INTERFACE -Werror)
+endif()
+
+if(SOMOD_SANITIZE)
+  target_compile_options(somod_options INTERFACE
+    -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  target_link_options(somod_options INTERFACE -fsanitize=address,undefined)
+endif()
+
+find_program(SOMOD_CCACHE ccache)
+if(SOMOD_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${SOMOD_CCACHE}" CACHE STRING "" FORCE)
+endif()

@@ -1,0 +1,144 @@
+#include "somod/common/catalog.h"
+
+#include <algorithm>
+#include <cctype>
+#include <stdexcept>
+#include <string>
+
+namespace somod {
+namespace {
+
+struct RawEntry {
+    Op op;
+    std::string_view name;
+    InstructionGroup group;
+    std::string_view params;
+    bool user;
+    bool isLong;
+    bool indexed;
+    std::string_view help;
+};
+
+constexpr RawEntry rawEntries[] = {
+#define SOMOD_INSTRUCTION(name, group, params, user, isLong, indexed, help) \
+    {Op::name, #name, InstructionGroup::group, params, user, isLong, indexed, help},
+#include "somod/common/instructions.def"
+#undef SOMOD_INSTRUCTION
+};
+
+ParamKind parseKind(std::string_view kind)
+{
+    static constexpr std::pair<std::string_view, ParamKind> kinds[] = {
+        {"variable", ParamKind::Variable}, {"value", ParamKind::Value},
+        {"position", ParamKind::Position}, {"positions", ParamKind::PositionList},
+        {"gesture", ParamKind::Gesture},   {"hand", ParamKind::Hand},
+        {"part", ParamKind::Part},         {"command", ParamKind::Command},
+        {"behavior", ParamKind::Behavior}, {"text", ParamKind::Text},
+    };
+    for (const auto& [name, value] : kinds)
+        if (name == kind)
+            return value;
+    throw std::logic_error("instructions.def: unknown parameter kind " + std::string(kind));
+}
+
+std::vector<ParamSpec> parseParams(std::string_view text)
+{
+    std::vector<ParamSpec> params;
+    while (!text.empty()) {
+        const auto space = text.find(' ');
+        std::string_view item = text.substr(0, space);
+        text = space == std::string_view::npos ? std::string_view{} : text.substr(space + 1);
+        ParamSpec param;
+        while (!item.empty() && (item.back() == '?' || item.back() == '!')) {
+            (item.back() == '?' ? param.optional : param.returnValue) = true;
+            item.remove_suffix(1);
+        }
+        const auto colon = item.find(':');
+        param.name = item.substr(0, colon);
+        param.kind = parseKind(item.substr(colon + 1));
+        params.push_back(param);
+    }
+    return params;
+}
+
+bool equalIgnoringCase(std::string_view a, std::string_view b)
+{
+    return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) {
+               return std::tolower(static_cast<unsigned char>(x)) == std::tolower(static_cast<unsigned char>(y));
+           });
+}
+
+}  // namespace
+
+std::string_view toString(ParamKind kind)
+{
+    switch (kind) {
+    case ParamKind::Variable: return "variable";
+    case ParamKind::Value: return "number";
+    case ParamKind::Position: return "position";
+    case ParamKind::PositionList: return "position list";
+    case ParamKind::Gesture: return "gesture";
+    case ParamKind::Hand: return "hand";
+    case ParamKind::Part: return "part";
+    case ParamKind::Command: return "command";
+    case ParamKind::Behavior: return "behavior";
+    case ParamKind::Text: return "text";
+    }
+    return "?";
+}
+
+std::string_view toString(InstructionGroup group)
+{
+    switch (group) {
+    case InstructionGroup::User: return "User";
+    case InstructionGroup::Variables: return "Variables";
+    case InstructionGroup::Object: return "Object";
+    case InstructionGroup::Flow: return "Flow";
+    case InstructionGroup::BehaviorType: return "Behavior type";
+    case InstructionGroup::Extension: return "Extensions";
+    }
+    return "?";
+}
+
+std::size_t InstructionSpec::minArity() const
+{
+    return static_cast<std::size_t>(
+        std::count_if(params.begin(), params.end(), [](const ParamSpec& p) { return !p.optional; }));
+}
+
+bool InstructionSpec::lastTakesRestOfLine() const
+{
+    return !params.empty() &&
+           (params.back().kind == ParamKind::Text || params.back().kind == ParamKind::PositionList);
+}
+
+const Catalog& Catalog::instance()
+{
+    static const Catalog catalog;
+    return catalog;
+}
+
+Catalog::Catalog()
+{
+    specs_.reserve(std::size(rawEntries));
+    for (const auto& raw : rawEntries)
+        specs_.push_back({raw.op, raw.name, raw.group, parseParams(raw.params), raw.user, raw.isLong,
+                          raw.indexed, raw.help});
+    for (std::size_t i = 0; i < specs_.size(); ++i)
+        byName_.emplace(specs_[i].name, i);
+}
+
+const InstructionSpec* Catalog::find(std::string_view name) const
+{
+    const auto it = byName_.find(name);
+    return it == byName_.end() ? nullptr : &specs_[it->second];
+}
+
+const InstructionSpec* Catalog::findIgnoringCase(std::string_view name) const
+{
+    const auto it = std::find_if(specs_.begin(), specs_.end(),
+                                 [name](const InstructionSpec& spec) { return equalIgnoringCase(spec.name, name); });
+    return it == specs_.end() ? nullptr : &*it;
+}
+
+}  // namespace somod

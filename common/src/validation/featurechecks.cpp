@@ -1,0 +1,234 @@
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <unordered_map>
+
+#include "context.h"
+#include "somod/common/numbers.h"
+
+namespace somod::validation {
+namespace {
+
+// Action algorithms the runtime knows until resources/actions/ describes them (thesis 4.4.3).
+constexpr std::string_view knownAlgorithms[] = {"ActionDefault", "PartialSpine", "Reach", "Sit", "Keyframe"};
+
+bool isAffine(const Matrix4& matrix)
+{
+    return matrix.at(0, 3) == 0 && matrix.at(1, 3) == 0 && matrix.at(2, 3) == 0 && matrix.at(3, 3) == 1;
+}
+
+void checkAffine(Context& context, const Matrix4& matrix, SourceLocation where, const std::string& what)
+{
+    if (!isAffine(matrix))
+        context.warning(where, "the matrix of " + what +
+                                   " is not a rigid placement: its last column should be 0 0 0 1");
+}
+
+// A part file must stay inside the object's folder: an object from elsewhere must not make
+// somod read arbitrary files.
+void checkPartFile(Context& context, const Part& part)
+{
+    const std::string what = "part " + inQuotes(part.name);
+    if (part.file.empty()) {
+        context.error(part.location, what + " has no geometry file");
+        return;
+    }
+    const std::filesystem::path file(part.file);
+    if (file.is_absolute()) {
+        context.error(part.fileLocation, "the geometry file of " + what + " is an absolute path " +
+                                             inQuotes(part.file) + "; part files are relative to the object's folder");
+        return;
+    }
+    const auto normal = file.lexically_normal();
+    if (!normal.empty() && *normal.begin() == "..") {
+        context.error(part.fileLocation, "the geometry file " + inQuotes(part.file) + " of " + what +
+                                             " lies outside the object's folder");
+        return;
+    }
+    if (context.options.objectFolder.empty())
+        return;
+    std::error_code code;
+    const auto folder = std::filesystem::weakly_canonical(context.options.objectFolder, code);
+    const auto resolved = std::filesystem::weakly_canonical(context.options.objectFolder / normal, code);
+    if (!code) {
+        const auto relative = resolved.lexically_relative(folder);
+        if (relative.empty() || *relative.begin() == "..") {
+            context.error(part.fileLocation, "the geometry file " + inQuotes(part.file) + " of " + what +
+                                                 " leads outside the object's folder through a link");
+            return;
+        }
+    }
+    if (!std::filesystem::is_regular_file(context.options.objectFolder / normal, code))
+        context.warning(part.fileLocation, "the geometry file " + inQuotes(part.file) + " of " + what +
+                                               " does not exist; a placeholder box stands in for it");
+}
+
+// Parents form a forest: every parent exists and no chain of parents comes back to itself.
+void checkHierarchy(Context& context)
+{
+    const auto& parts = context.object.parts;
+    std::vector<std::int64_t> parentOf(parts.size(), -1);
+    for (std::size_t i = 0; i < parts.size(); ++i) {
+        const auto& part = parts[i];
+        if (part.parent.empty())
+            continue;
+        const auto parent = context.names.find(FeatureKind::Part, part.parent);
+        if (!parent) {
+            context.error(part.parentLocation.known() ? part.parentLocation : part.location,
+                          "the parent of part " + inQuotes(part.name) + " names no part " + inQuotes(part.parent));
+            continue;
+        }
+        parentOf[i] = *parent;
+    }
+    // Walk up from each part; a walk that meets itself has found a cycle.
+    std::vector<std::size_t> walk(parts.size(), 0);
+    for (std::size_t start = 0; start < parts.size(); ++start) {
+        if (walk[start] != 0)
+            continue;
+        const std::size_t stamp = start + 1;
+        auto node = static_cast<std::int64_t>(start);
+        while (node >= 0 && walk[static_cast<std::size_t>(node)] == 0) {
+            walk[static_cast<std::size_t>(node)] = stamp;
+            node = parentOf[static_cast<std::size_t>(node)];
+        }
+        if (node < 0 || walk[static_cast<std::size_t>(node)] != stamp)
+            continue;
+        std::string cycle = inQuotes(parts[static_cast<std::size_t>(node)].name);
+        for (auto n = parentOf[static_cast<std::size_t>(node)]; n != node; n = parentOf[static_cast<std::size_t>(n)])
+            cycle += " -> " + inQuotes(parts[static_cast<std::size_t>(n)].name);
+        cycle += " -> " + inQuotes(parts[static_cast<std::size_t>(node)].name);
+        const auto& part = parts[static_cast<std::size_t>(node)];
+        context.error(part.parentLocation.known() ? part.parentLocation : part.location,
+                      parentOf[static_cast<std::size_t>(node)] == node
+                          ? "part " + inQuotes(part.name) + " is its own parent"
+                          : "the parts " + cycle + " are each other's parents: the hierarchy has a cycle");
+    }
+}
+
+}  // namespace
+
+void checkParts(Context& context)
+{
+    for (const auto& part : context.object.parts) {
+        checkPartFile(context, part);
+        if (part.mass && *part.mass < 0)
+            context.error(part.location, "the mass of part " + inQuotes(part.name) + " is negative");
+        checkAffine(context, part.matrix, part.matrixLocation.known() ? part.matrixLocation : part.location,
+                    "part " + inQuotes(part.name));
+    }
+    checkHierarchy(context);
+}
+
+void checkActions(Context& context)
+{
+    for (const auto& action : context.object.actions) {
+        const std::string what = "action " + inQuotes(action.name);
+        const auto where = action.dataLocation.known() ? action.dataLocation : action.location;
+        if (action.type == ActionType::Rotation) {
+            const auto& a = action.axis;
+            if (a[0] == 0 && a[1] == 0 && a[2] == 0)
+                context.error(where, "the axis of rotation " + what + " has zero length");
+        } else {
+            checkAffine(context, action.matrix, where, what);
+        }
+    }
+}
+
+void checkCommands(Context& context)
+{
+    // Which (action, part) pairs each command moves, to find a pair moved twice at once.
+    std::map<std::tuple<std::string_view, std::string_view, std::string_view>, std::uint32_t> moved;
+    for (const auto& command : context.object.commands) {
+        const std::string what = "command " + inQuotes(command.name);
+        if (!context.names.contains(FeatureKind::Action, command.action))
+            context.error(command.actionLocation, what + " names no action " + inQuotes(command.action));
+        if (!context.names.contains(FeatureKind::Part, command.part))
+            context.error(command.partLocation, what + " names no part " + inQuotes(command.part));
+        const auto [it, inserted] = moved.try_emplace({command.name, command.action, command.part},
+                                                     command.location.line);
+        if (!inserted)
+            context.error(command.location, what + " moves action " + inQuotes(command.action) + " of part " +
+                                                inQuotes(command.part) + " twice" +
+                                                (it->second ? " (also on line " + std::to_string(it->second) + ")"
+                                                            : std::string()));
+        const auto incWhere = command.incLocation.known() ? command.incLocation : command.location;
+        if (command.ini == command.end) {
+            context.warning(command.location, what + " does nothing: its ini equals its end");
+        } else if (!(command.inc > 0)) {
+            context.error(incWhere, what + " can never reach its end: inc must be greater than 0 (it is the step "
+                                           "per frame; ini and end give the direction), found " +
+                                           formatShortestNumber(command.inc));
+        } else {
+            const double frames = std::ceil(std::fabs(command.end - command.ini) / command.inc);
+            if (frames > 100000)
+                context.warning(incWhere, what + " takes " + formatShortestNumber(frames) +
+                                              " frames to reach its end, over an hour at 25 frames per second");
+        }
+    }
+}
+
+void checkGestures(Context& context)
+{
+    for (const auto& gesture : context.object.gestures) {
+        const std::string what = "gesture " + inQuotes(gesture.name);
+        if (gesture.handShape.empty())
+            context.error(gesture.location, what + " has no hand shape");
+        if (!gesture.part.empty() && !context.names.contains(FeatureKind::Part, gesture.part))
+            context.error(gesture.partLocation, what + " names no part " + inQuotes(gesture.part));
+        if (gesture.part.empty() && (gesture.follow || gesture.take || gesture.put))
+            context.error(gesture.location, what + (gesture.follow ? " follows" : gesture.take ? " takes" : " puts") +
+                                                " a part but names none");
+        if (gesture.take && gesture.put)
+            context.warning(gesture.location, what + " both takes and puts its part");
+        bool known = false;
+        std::string list;
+        for (const auto algorithm : knownAlgorithms) {
+            known = known || algorithm == gesture.algorithm;
+            list += (list.empty() ? "" : ", ") + std::string(algorithm);
+        }
+        if (!known)
+            context.warning(gesture.algorithmLocation.known() ? gesture.algorithmLocation : gesture.location,
+                            what + " uses the action algorithm " + inQuotes(gesture.algorithm) +
+                                ", which somod does not know (known: " + list + ")");
+        checkAffine(context, gesture.handMatrix, gesture.location, "the hand of " + what);
+    }
+}
+
+void checkStateMachines(Context& context)
+{
+    for (const auto& machine : context.object.stateMachines) {
+        const std::string what = "state machine " + inQuotes(machine.name);
+        std::unordered_map<std::string_view, std::uint32_t> states;
+        for (const auto& state : machine.states) {
+            if (!states.try_emplace(state.name, state.location.line).second)
+                context.error(state.location, what + " has two states named " + inQuotes(state.name));
+            if (!state.entryBehavior.empty()) {
+                context.use(FeatureKind::Behavior, state.entryBehavior, false);
+                if (!context.names.contains(FeatureKind::Behavior, state.entryBehavior))
+                    context.error(state.location, "state " + inQuotes(state.name) + " of " + what +
+                                                      " names no behavior " + inQuotes(state.entryBehavior));
+            }
+        }
+        if (machine.initialState.empty() && !machine.states.empty())
+            context.warning(machine.location, what + " has no initial state");
+        else if (!machine.initialState.empty() && !states.contains(machine.initialState))
+            context.error(machine.location, what + " starts in state " + inQuotes(machine.initialState) +
+                                                ", which it does not have");
+        for (const auto& transition : machine.transitions) {
+            for (const auto& end : {transition.from, transition.to})
+                if (!states.contains(end))
+                    context.error(transition.location, "a transition of " + what + " names no state " + inQuotes(end));
+            context.use(FeatureKind::Behavior, transition.interaction, false);
+            const auto behavior = context.names.find(FeatureKind::Behavior, transition.interaction);
+            if (!behavior)
+                context.error(transition.location, "a transition of " + what + " names no behavior " +
+                                                       inQuotes(transition.interaction));
+            else if (behaviorType(context.object.behaviors[*behavior]) != BehaviorType::UserSelectable)
+                context.warning(transition.location, "a transition of " + what + " is labelled by " +
+                                                         inQuotes(transition.interaction) +
+                                                         ", which users cannot select");
+        }
+    }
+}
+
+}  // namespace somod::validation

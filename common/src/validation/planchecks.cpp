@@ -1,0 +1,265 @@
+#include <vector>
+
+#include "context.h"
+#include "somod/common/catalog.h"
+#include "somod/common/names.h"
+#include "somod/common/numbers.h"
+
+namespace somod::validation {
+namespace {
+
+std::optional<FeatureKind> referencedKind(ParamKind kind)
+{
+    switch (kind) {
+    case ParamKind::Variable: return FeatureKind::Variable;
+    case ParamKind::Position:
+    case ParamKind::PositionList: return FeatureKind::Position;
+    case ParamKind::Gesture: return FeatureKind::Gesture;
+    case ParamKind::Part: return FeatureKind::Part;
+    case ParamKind::Command: return FeatureKind::Command;
+    case ParamKind::Behavior: return FeatureKind::Behavior;
+    case ParamKind::Value:
+    case ParamKind::Hand:
+    case ParamKind::Text: return std::nullopt;
+    }
+    return std::nullopt;
+}
+
+std::string parameterList(const InstructionSpec& spec)
+{
+    std::string list;
+    for (const auto& param : spec.params) {
+        if (!list.empty())
+            list += ' ';
+        list += param.optional ? "[" + std::string(param.name) + "]" : std::string(param.name);
+    }
+    return list;
+}
+
+std::string countText(std::size_t count, std::string_view word)
+{
+    return std::to_string(count) + " " + std::string(word) + (count == 1 ? "" : "s");
+}
+
+// An If block being read: where it opened, and whether its Else has been seen.
+struct OpenBlock {
+    SourceLocation location;
+    bool seenElse = false;
+};
+
+class PlanChecker {
+public:
+    PlanChecker(Context& context, const Behavior& behavior)
+        : context_(context), behavior_(behavior), type_(behaviorType(behavior)) {}
+
+    void check();
+
+private:
+    void instruction(const Instruction& instruction);
+    bool arity(const Instruction& instruction, const InstructionSpec& spec);
+    void argument(const Instruction& instruction, const ParamSpec& param, const Argument& arg, bool indexed);
+    void reference(const Instruction& instruction, FeatureKind kind, std::string_view name, SourceLocation where,
+                   bool indexed);
+    void flow(const Instruction& instruction, Op op);
+
+    Context& context_;
+    const Behavior& behavior_;
+    BehaviorType type_;
+    std::vector<OpenBlock> blocks_;
+    const Instruction* pendingIndex_ = nullptr;
+    const Instruction* firstPrivate_ = nullptr;
+    const Instruction* firstObjectControl_ = nullptr;
+};
+
+void PlanChecker::check()
+{
+    if (behavior_.plan.empty())
+        context_.warning(behavior_.location, "behavior " + inQuotes(behavior_.name) + " has no instructions");
+    for (const auto& instruction : behavior_.plan) {
+        if (context_.stopped())
+            return;
+        this->instruction(instruction);
+    }
+    for (const auto& block : blocks_)
+        context_.error(block.location, "this If has no EndIf before the end of behavior " + inQuotes(behavior_.name));
+    if (pendingIndex_)
+        context_.warning(pendingIndex_->location,
+                         "UseIndex affects nothing: no indexed instruction follows it in behavior " +
+                             inQuotes(behavior_.name));
+    if (firstPrivate_ && firstObjectControl_)
+        context_.error(firstObjectControl_->location,
+                       "behavior " + inQuotes(behavior_.name) + " is marked both Private (line " +
+                           std::to_string(firstPrivate_->location.line) +
+                           ") and ObjectControl; a behavior has one type");
+}
+
+void PlanChecker::instruction(const Instruction& instruction)
+{
+    const auto& catalog = Catalog::instance();
+    const InstructionSpec* spec = catalog.find(instruction.name);
+    if (!spec) {
+        std::string message = "unknown instruction " + inQuotes(instruction.name);
+        const InstructionSpec* close = catalog.findIgnoringCase(instruction.name);
+        if (!close) {
+            std::vector<std::string_view> names;
+            for (const auto& s : catalog.instructions())
+                names.push_back(s.name);
+            if (const auto closest = closestName(instruction.name, names); !closest.empty())
+                close = catalog.find(closest);
+        }
+        if (close)
+            message += "; did you mean " + std::string(close->name) + "?";
+        context_.error(instruction.location, message);
+        return;
+    }
+    const Op op = spec->op;
+    if (op == Op::Private || op == Op::ObjectControl) {
+        auto& first = op == Op::Private ? firstPrivate_ : firstObjectControl_;
+        if (first)
+            context_.warning(instruction.location, "behavior " + inQuotes(behavior_.name) + " is already marked " +
+                                                       std::string(spec->name) + " on line " +
+                                                       std::to_string(first->location.line));
+        else
+            first = &instruction;
+    }
+    if (spec->user && type_ == BehaviorType::ObjectControl)
+        context_.error(instruction.location, "object control behavior " + inQuotes(behavior_.name) + " cannot use " +
+                                                 std::string(spec->name) +
+                                                 ": object control behaviors run without a user");
+
+    bool indexed = false;
+    if (op == Op::UseIndex) {
+        if (pendingIndex_)
+            context_.warning(pendingIndex_->location, "this UseIndex is replaced by the one on line " +
+                                                          std::to_string(instruction.location.line) +
+                                                          " before any instruction uses it");
+        pendingIndex_ = &instruction;
+    } else if (spec->indexed) {
+        indexed = pendingIndex_ != nullptr;
+        pendingIndex_ = nullptr;
+    }
+
+    if (arity(instruction, *spec)) {
+        for (std::size_t i = 0; i < instruction.args.size(); ++i)
+            argument(instruction, spec->params[i], instruction.args[i], indexed && !spec->params[i].returnValue);
+    }
+    flow(instruction, op);
+}
+
+bool PlanChecker::arity(const Instruction& instruction, const InstructionSpec& spec)
+{
+    const auto count = instruction.args.size();
+    if (count > spec.maxArity()) {
+        const auto& extra = instruction.args[spec.maxArity()];
+        context_.error(extra.location.known() ? extra.location : instruction.location,
+                       "unexpected " + inQuotes(extra.text) + ": " + std::string(spec.name) +
+                           (spec.maxArity() == 0 ? " takes no parameters"
+                                                 : " takes " + countText(spec.maxArity(), "parameter") + " (" +
+                                                       parameterList(spec) + ")"));
+        return false;
+    }
+    if (count < spec.minArity()) {
+        const std::string needed = spec.minArity() == spec.maxArity()
+                                       ? countText(spec.minArity(), "parameter")
+                                       : std::to_string(spec.minArity()) + " to " + std::to_string(spec.maxArity()) +
+                                             " parameters";
+        context_.error(instruction.location, std::string(spec.name) + " needs " + needed + " (" +
+                                                 parameterList(spec) + "); found " + std::to_string(count));
+        return false;
+    }
+    return true;
+}
+
+void PlanChecker::argument(const Instruction& instruction, const ParamSpec& param, const Argument& arg, bool indexed)
+{
+    const auto where = arg.location.known() ? arg.location : instruction.location;
+    switch (param.kind) {
+    case ParamKind::Value:
+        if (!parseNumber(arg.text).ok())
+            context_.error(where, instruction.name + " needs a number for " + std::string(param.name) + ", found " +
+                                      inQuotes(arg.text));
+        return;
+    case ParamKind::Hand:
+        if (arg.text != leftHandName && arg.text != rightHandName)
+            context_.error(where, inQuotes(arg.text) + " is not a hand; " + instruction.name + " takes " +
+                                      std::string(leftHandName) + " or " + std::string(rightHandName));
+        return;
+    case ParamKind::Text:
+        return;
+    case ParamKind::PositionList: {
+        std::string_view list = arg.text;
+        std::size_t start = 0;
+        while (start <= list.size()) {
+            const auto comma = std::min(list.find(',', start), list.size());
+            const auto name = list.substr(start, comma - start);
+            const SourceLocation at{where.line,
+                                    where.column + static_cast<std::uint32_t>(codePointCount(list.substr(0, start)))};
+            if (name.empty())
+                context_.error(at, "the position list " + inQuotes(list) + " of " + instruction.name +
+                                       " has an empty name");
+            else
+                reference(instruction, FeatureKind::Position, name, at, indexed);
+            start = comma + 1;
+        }
+        return;
+    }
+    default:
+        reference(instruction, *referencedKind(param.kind), arg.text, where, indexed);
+        return;
+    }
+}
+
+void PlanChecker::reference(const Instruction& instruction, FeatureKind kind, std::string_view name,
+                            SourceLocation where, bool indexed)
+{
+    context_.use(kind, name, indexed);
+    if (context_.names.contains(kind, name))
+        return;
+    std::string message = instruction.name + " names no " + std::string(toString(kind)) + " " + inQuotes(name);
+    if (kind == FeatureKind::Variable && parseNumber(name).ok())
+        message += " (its parameters are variable names; use a variable that holds " + std::string(name) + ")";
+    context_.error(where, message);
+}
+
+// If, ElseIf, Else and EndIf must nest like the blocks of a program.
+void PlanChecker::flow(const Instruction& instruction, Op op)
+{
+    const auto opened = [&] { return std::to_string(blocks_.back().location.line); };
+    switch (op) {
+    case Op::If: blocks_.push_back({instruction.location, false}); return;
+    case Op::ElseIf:
+        if (blocks_.empty())
+            context_.error(instruction.location, "ElseIf without an If before it");
+        else if (blocks_.back().seenElse)
+            context_.error(instruction.location, "ElseIf after the Else of the If on line " + opened());
+        return;
+    case Op::Else:
+        if (blocks_.empty())
+            context_.error(instruction.location, "Else without an If before it");
+        else if (blocks_.back().seenElse)
+            context_.error(instruction.location, "a second Else for the If on line " + opened());
+        else
+            blocks_.back().seenElse = true;
+        return;
+    case Op::EndIf:
+        if (blocks_.empty())
+            context_.error(instruction.location, "EndIf without an If before it");
+        else
+            blocks_.pop_back();
+        return;
+    default: return;
+    }
+}
+
+}  // namespace
+
+void checkPlans(Context& context)
+{
+    for (const auto& behavior : context.object.behaviors) {
+        if (context.stopped())
+            return;
+        PlanChecker(context, behavior).check();
+    }
+}
+
+}  // namespace somod::validation

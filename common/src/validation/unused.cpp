@@ -1,0 +1,59 @@
+#include <unordered_set>
+
+#include "context.h"
+
+namespace somod::validation {
+namespace {
+
+// name_<digits> counts as used where `name` is used under UseIndex.
+bool usedThroughIndex(const Context& context, FeatureKind kind, std::string_view name)
+{
+    const auto& bases = context.usedIndexed[static_cast<std::size_t>(kind)];
+    if (bases.empty())
+        return false;
+    const auto underscore = name.rfind('_');
+    if (underscore == std::string_view::npos || underscore + 1 == name.size())
+        return false;
+    for (const char c : name.substr(underscore + 1))
+        if (c < '0' || c > '9')
+            return false;
+    return bases.contains(name.substr(0, underscore));
+}
+
+bool isUsed(const Context& context, FeatureKind kind, std::string_view name)
+{
+    return context.used[static_cast<std::size_t>(kind)].contains(name) || usedThroughIndex(context, kind, name);
+}
+
+template <typename Feature>
+void warnUnused(Context& context, const std::vector<Feature>& features, FeatureKind kind, const std::string& why)
+{
+    std::unordered_set<std::string_view> reported;
+    for (const auto& feature : features)
+        if (!isUsed(context, kind, feature.name) && reported.insert(feature.name).second)
+            context.warning(feature.location, std::string(toString(kind)) + " " + inQuotes(feature.name) + " " + why);
+}
+
+}  // namespace
+
+// Features nothing refers to are probably unfinished work. Parts are exempt: a part with no
+// command is still geometry.
+void checkUnused(Context& context)
+{
+    const auto& o = context.object;
+    for (const auto& command : o.commands)
+        context.use(FeatureKind::Action, command.action, false);
+    warnUnused(context, o.actions, FeatureKind::Action, "is not used by any command");
+    warnUnused(context, o.commands, FeatureKind::Command, "is never run: no DoCmd names it");
+    warnUnused(context, o.positions, FeatureKind::Position, "is not used by any behavior");
+    warnUnused(context, o.gestures, FeatureKind::Gesture, "is not used by any behavior");
+    warnUnused(context, o.variables, FeatureKind::Variable, "is not used by any behavior");
+    std::unordered_set<std::string_view> reported;
+    for (const auto& behavior : o.behaviors)
+        if (behaviorType(behavior) == BehaviorType::Private && !isUsed(context, FeatureKind::Behavior, behavior.name) &&
+            reported.insert(behavior.name).second)
+            context.warning(behavior.location, "private behavior " + inQuotes(behavior.name) +
+                                                   " is never called: no DoBh names it");
+}
+
+}  // namespace somod::validation

@@ -1,0 +1,11 @@
+# sotool: the command line of SPEC.md section 7. It links no Qt.
+add_executable(sotool
+  main.cpp
+  cli.cpp
+  commandconvert.cpp
+  commandinfo.cpp
+  commandinteractions.cpp
+  commandvalidate.cpp
+)
+target_link_libraries(sotool PRIVATE somod::formats nlohmann_json::nlohmann_json somod::options)
+install(TARGETS sotool)

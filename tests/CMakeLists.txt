@@ -1,0 +1,41 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Tests find the repository's files (templates, fixtures, assets) through these paths.
+add_library(somod_test_support INTERFACE)
+target_include_directories(somod_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_compile_definitions(somod_test_support INTERFACE
+  SOMOD_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  SOMOD_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+target_link_libraries(somod_test_support INTERFACE GTest::gtest GTest::gtest_main somod::options)
+
+# somod_test(NAME LABEL SOURCES... [LIBS ...]): one GoogleTest program, its tests labelled.
+function(somod_test name label)
+  cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
+  add_executable(${name} ${ARG_UNPARSED_ARGUMENTS})
+  target_link_libraries(${name} PRIVATE somod_test_support ${ARG_LIBS})
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+somod_test(common_tests unit
+  common/availability_test.cpp
+  common/catalog_test.cpp
+  common/nametable_test.cpp
+  common/numbers_test.cpp
+  common/validator_test.cpp
+  LIBS somod::formats)
+
+somod_test(formats_tests unit
+  formats/legacyreader_test.cpp
+  formats/legacywriter_test.cpp
+  formats/roundtrip_test.cpp
+  formats/fileio_test.cpp
+  formats/robustness_test.cpp
+  formats/malformed_test.cpp
+  LIBS somod::formats)
+
+add_subdirectory(sotool)
+
+if(SOMOD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

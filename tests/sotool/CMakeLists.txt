@@ -1,0 +1,1 @@
+# sotool tests come with sotool
