@@ -6,7 +6,9 @@ add_library(somod::options ALIAS somod_options)
 target_compile_options(somod_options INTERFACE
   -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wold-style-cast
   -Wcast-align -Woverloaded-virtual -Wconversion -Wsign-conversion
-  -Wnull-dereference -Wdouble-promotion -Wformat=2 -Wimplicit-fallthrough)
+  -Wnull-dereference -Wdouble-promotion -Wformat=2 -Wimplicit-fallthrough
+  # C++20 designated initializers name only the members they set.
+  -Wno-missing-field-initializers)
 if(SOMOD_WARNINGS_AS_ERRORS)
   target_compile_options(somod_options INTERFACE -Werror)
 endif()

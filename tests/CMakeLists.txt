@@ -14,7 +14,9 @@ function(somod_test name label)
   cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
   add_executable(${name} ${ARG_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE somod_test_support ${ARG_LIBS})
-  gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+  # Listed when the tests run, so that a new fixture is a new test without a rebuild.
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60
+                       DISCOVERY_MODE PRE_TEST NO_PRETTY_VALUES)
 endfunction()
 
 somod_test(common_tests unit

@@ -25,17 +25,27 @@ Availability availability(const NameTable& names, const Behavior& behavior, std:
     if (behaviorType(behavior) != BehaviorType::UserSelectable)
         return {false, nullptr};
     const auto& catalog = Catalog::instance();
-    const auto checkVar = catalog.spec(Op::CheckVar).name;
-    const auto useIndex = catalog.spec(Op::UseIndex).name;
+    const auto& checkVar = catalog.spec(Op::CheckVar);
     for (std::size_t i = 0; i < behavior.plan.size(); ++i) {
         const auto& instruction = behavior.plan[i];
-        if (instruction.name != checkVar)
+        if (instruction.name != checkVar.name)
             continue;
         if (instruction.args.size() != 2)
             return {false, &instruction};
+        // A UseIndex applies to the next indexed instruction, over the others in between.
         double index = 0;
-        if (i > 0 && behavior.plan[i - 1].name == useIndex && behavior.plan[i - 1].args.size() == 1)
-            index = valueOf(names, values, behavior.plan[i - 1].args[0].text, 0).value_or(0);
+        for (std::size_t j = i; j-- > 0;) {
+            const InstructionSpec* spec = catalog.find(behavior.plan[j].name);
+            if (!spec)
+                continue;
+            if (spec->op == Op::UseIndex) {
+                if (behavior.plan[j].args.size() == 1)
+                    index = valueOf(names, values, behavior.plan[j].args[0].text, 0).value_or(0);
+                break;
+            }
+            if (spec->indexed)
+                break;
+        }
         const auto a = valueOf(names, values, instruction.args[0].text, index);
         const auto b = valueOf(names, values, instruction.args[1].text, index);
         return {a && b && valuesEqual(*a, *b), &instruction};

@@ -127,7 +127,7 @@ void checkActions(Context& context)
         if (action.type == ActionType::Rotation) {
             const auto& a = action.axis;
             if (a[0] == 0 && a[1] == 0 && a[2] == 0)
-                context.error(where, "the axis of rotation " + what + " has zero length");
+                context.error(where, "rotation " + what + " has an axis of zero length");
         } else {
             checkAffine(context, action.matrix, where, what);
         }
@@ -161,7 +161,9 @@ void checkCommands(Context& context)
         } else {
             const double frames = std::ceil(std::fabs(command.end - command.ini) / command.inc);
             if (frames > 100000)
-                context.warning(incWhere, what + " takes " + formatShortestNumber(frames) +
+                context.warning(incWhere, what + " takes " +
+                                              (frames < 1e18 ? std::to_string(static_cast<long long>(frames))
+                                                             : formatShortestNumber(frames)) +
                                               " frames to reach its end, over an hour at 25 frames per second");
         }
     }

@@ -61,6 +61,7 @@ private:
     void reference(const Instruction& instruction, FeatureKind kind, std::string_view name, SourceLocation where,
                    bool indexed);
     void flow(const Instruction& instruction, Op op);
+    void markUsed(const Instruction& instruction, const InstructionSpec* likely);
 
     Context& context_;
     const Behavior& behavior_;
@@ -110,6 +111,7 @@ void PlanChecker::instruction(const Instruction& instruction)
         if (close)
             message += "; did you mean " + std::string(close->name) + "?";
         context_.error(instruction.location, message);
+        markUsed(instruction, close);
         return;
     }
     const Op op = spec->op;
@@ -142,6 +144,8 @@ void PlanChecker::instruction(const Instruction& instruction)
     if (arity(instruction, *spec)) {
         for (std::size_t i = 0; i < instruction.args.size(); ++i)
             argument(instruction, spec->params[i], instruction.args[i], indexed && !spec->params[i].returnValue);
+    } else {
+        markUsed(instruction, spec);
     }
     flow(instruction, op);
 }
@@ -219,6 +223,30 @@ void PlanChecker::reference(const Instruction& instruction, FeatureKind kind, st
     if (kind == FeatureKind::Variable && parseNumber(name).ok())
         message += " (its parameters are variable names; use a variable that holds " + std::string(name) + ")";
     context_.error(where, message);
+}
+
+// An instruction with an error still names features: they are not unused, only misused.
+// Without a catalog entry to say what kind each name is, a name counts for every kind.
+void PlanChecker::markUsed(const Instruction& instruction, const InstructionSpec* likely)
+{
+    for (std::size_t i = 0; i < instruction.args.size(); ++i) {
+        const auto& text = instruction.args[i].text;
+        if (likely && i < likely->params.size()) {
+            if (const auto kind = referencedKind(likely->params[i].kind)) {
+                std::string_view list = text;
+                for (std::size_t start = 0; start <= list.size();) {
+                    const auto comma = likely->params[i].kind == ParamKind::PositionList
+                                           ? std::min(list.find(',', start), list.size())
+                                           : list.size();
+                    context_.use(*kind, list.substr(start, comma - start), false);
+                    start = comma + 1;
+                }
+            }
+            continue;
+        }
+        for (int kind = 0; kind < featureKindCount; ++kind)
+            context_.use(static_cast<FeatureKind>(kind), text, false);
+    }
 }
 
 // If, ElseIf, Else and EndIf must nest like the blocks of a program.

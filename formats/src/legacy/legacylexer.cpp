@@ -75,6 +75,9 @@ LineCursor::LineCursor(std::string_view input, DiagnosticSink& sink) : input_(in
     lastLine_ = static_cast<std::uint32_t>(std::count(input.begin(), input.end(), '\n') + 1);
     if (!input.empty() && input.back() == '\n')
         --lastLine_;
+    // Editors on Windows may start UTF-8 text with a byte order mark; it carries nothing.
+    if (input.starts_with("\xEF\xBB\xBF"))
+        position_ = 3;
 }
 
 bool LineCursor::readLine(Line& line)

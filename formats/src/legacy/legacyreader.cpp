@@ -1,5 +1,6 @@
 #include "legacyreader.h"
 
+#include <algorithm>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -64,6 +65,30 @@ bool isUpperWord(std::string_view text)
     return true;
 }
 
+bool knownKeyword(std::string_view word)
+{
+    for (const auto& name : sectionNames)
+        if (name.keyword == word)
+            return true;
+    return word == "BEHAVIORS:";
+}
+
+std::string upper(std::string_view text)
+{
+    std::string result(text);
+    for (auto& c : result)
+        if (c >= 'a' && c <= 'z')
+            c = static_cast<char>(c - 'a' + 'A');
+    return result;
+}
+
+// A line that opens a section somod does not know: one word in capitals.
+bool isUnknownSectionHeader(const Line& line)
+{
+    return line.tokens.size() == 1 && isUpperWord(line.tokens[0].text) && !line.is(0, "END") &&
+           !line.is(0, "BEHAVIOR") && !knownKeyword(line.tokens[0].text);
+}
+
 class Reader {
 public:
     Reader(std::string_view input, DiagnosticSink& sink) : cursor_(input, sink), sink_(sink), input_(input) {}
@@ -87,6 +112,8 @@ private:
     void readText(const Line& header, std::string& text, SourceLocation& location);
     void readStateMachine(const Line& header);
     void readUnknownSection(const Line& header);
+    void badHeader(const Line& header);
+    void skipSection(const Line& header);
     void resolvePending();
 
     // Runs `record` on each line of a section up to its END. Returns false when the section
@@ -95,6 +122,7 @@ private:
     bool forEachLine(const Line& header, Record&& record);
     bool checkEnd(const Line& line);
     void reportMissingEnd(const Line& header, const Line* next);
+    void truncated(std::string message);
 
     // Values.
     bool number(const Line& line, std::size_t token, double& value, std::string_view what);
@@ -104,6 +132,8 @@ private:
     bool readNumberLine(const Line& start, double* values, std::size_t count, const std::string& what);
     bool arity(const Line& line, std::size_t minimum, std::size_t maximum, std::string_view form);
     void skipNumberLines();
+    // After an error in a gesture, its other lines: flags, matrix rows, RightHandGeom.
+    void skipGestureRest();
     Instruction instruction(const Line& line);
 
     LineCursor cursor_;
@@ -111,6 +141,7 @@ private:
     std::string_view input_;
     SmartObject object_;
     bool seenInfo_ = false;
+    bool reportedTruncation_ = false;  // an error at the end of the file already said so
     bool seenIntent_ = false;
 
     struct PendingParent {
@@ -128,10 +159,21 @@ private:
 
 std::optional<SmartObject> Reader::read()
 {
+    // One error for a file that is not text at all, rather than one per line.
+    if (const auto nul = input_.substr(0, 8192).find('\0'); nul != std::string_view::npos) {
+        const auto before = input_.substr(0, nul);
+        const auto line = static_cast<std::uint32_t>(std::count(before.begin(), before.end(), '\n') + 1);
+        sink_.error({line, 1}, "the file holds binary data (a NUL byte on line " + std::to_string(line) +
+                                   "); a .so file is text");
+        return std::nullopt;
+    }
     const Line* first = cursor_.peek();
     if (!first) {
-        if (!sink_.hasErrors())
-            sink_.error({1, 1}, "the file is empty; a smart object starts with SMART OBJECT DESCRIPTION");
+        if (!sink_.hasErrors()) {
+            const bool blank = input_.find_first_not_of(" \t\r\n") == std::string_view::npos;
+            sink_.error({1, 1}, std::string(blank ? "the file is empty" : "the file has only comments and blank lines") +
+                                    "; a smart object starts with SMART OBJECT DESCRIPTION");
+        }
         return std::nullopt;
     }
     if (first->rest(0) == fileHeader)
@@ -151,14 +193,18 @@ std::optional<SmartObject> Reader::read()
             readSection(*section, *line);
             continue;
         }
-        if (line->tokens.size() == 1 && isUpperWord(line->tokens[0].text)) {
+        if (isUnknownSectionHeader(*line)) {
             readUnknownSection(*line);
+            continue;
+        }
+        if (knownKeyword(line->tokens[0].text) || (line->tokens.size() == 1 && knownKeyword(upper(line->tokens[0].text)))) {
+            badHeader(*line);
             continue;
         }
         sink_.error(line->start(), "expected a section such as PARTS or BEHAVIORS, found " +
                                        inQuotes(line->tokens[0].text));
     }
-    if (!ended && !cursor_.stopped())
+    if (!ended && !cursor_.stopped() && !reportedTruncation_)
         sink_.error({cursor_.lastLineNumber(), 1},
                     "the file ends without its final END; it may be truncated");
     resolvePending();
@@ -232,7 +278,13 @@ void Reader::reportMissingEnd(const Line& header, const Line* next)
     if (next)
         sink_.error(next->start(), opened + " before " + std::string(next->tokens[0].text));
     else
-        sink_.error({cursor_.lastLineNumber(), 1}, opened + "; the file may be truncated");
+        truncated(opened + "; the file may be truncated");
+}
+
+void Reader::truncated(std::string message)
+{
+    sink_.error({cursor_.lastLineNumber(), 1}, std::move(message));
+    reportedTruncation_ = true;
 }
 
 bool Reader::number(const Line& line, std::size_t token, double& value, std::string_view what)
@@ -244,7 +296,8 @@ bool Reader::number(const Line& line, std::size_t token, double& value, std::str
         return true;
     }
     if (parsed.problem == NumberProblem::OutOfRange)
-        sink_.error(line.at(token), std::string(what) + " " + inQuotes(text) + " is out of range");
+        sink_.error(line.at(token), "the number " + inQuotes(text) + " for " + std::string(what) +
+                                        " is out of range");
     else
         sink_.error(line.at(token), "expected a number for " + std::string(what) + ", found " + inQuotes(text));
     return false;
@@ -287,6 +340,16 @@ void Reader::skipNumberLines()
 {
     while (const Line* line = cursor_.peek()) {
         if (!looksNumeric(line->tokens[0].text))
+            return;
+        cursor_.skip();
+    }
+}
+
+void Reader::skipGestureRest()
+{
+    while (const Line* line = cursor_.peek()) {
+        const auto word = line->tokens[0].text;
+        if (!looksNumeric(word) && word != "true" && word != "false" && word != "RightHandGeom:")
             return;
         cursor_.skip();
     }
@@ -401,11 +464,6 @@ void Reader::readHierarchy(const Line& header)
 void Reader::readMatrices(const Line& header)
 {
     forEachLine(header, [&](const Line& line) {
-        if (line.tokens.size() != 1 && line.tokens.size() != 5) {
-            arity(line, 1, 5, "name followed by 4 rows of 4 numbers (the first row may follow the name)");
-            skipNumberLines();
-            return;
-        }
         PendingMatrix pending;
         pending.part = line.tokens[0].text;
         pending.location = line.at(0);
@@ -469,7 +527,7 @@ void Reader::readGestures(const Line& header)
     forEachLine(header, [&](const Line& line) {
         constexpr std::string_view form = "name hand-shape action-algorithm part follow";
         if (!arity(line, 5, 5, form)) {
-            skipNumberLines();
+            skipGestureRest();
             return;
         }
         Gesture gesture;
@@ -483,7 +541,7 @@ void Reader::readGestures(const Line& header)
         gesture.partLocation = line.at(3);
         const std::string what = "gesture " + inQuotes(gesture.name);
         if (!boolean(line, 4, gesture.follow, "follow of " + what)) {
-            skipNumberLines();
+            skipGestureRest();
             return;
         }
         const Line* flags = cursor_.peek();
@@ -491,7 +549,7 @@ void Reader::readGestures(const Line& header)
             sink_.error(flags ? flags->start() : SourceLocation{line.number, 1},
                         what + " needs a line 'take put parameter' (true or false, true or false, a number) after line " +
                             std::to_string(line.number));
-            skipNumberLines();
+            skipGestureRest();
             return;
         }
         bool ok = boolean(*flags, 0, gesture.take, "take of " + what);
@@ -500,11 +558,13 @@ void Reader::readGestures(const Line& header)
         const Line flagsCopy = *flags;
         cursor_.skip();
         if (!ok) {
-            skipNumberLines();
+            skipGestureRest();
             return;
         }
-        if (!readMatrix(flagsCopy, 3, gesture.handMatrix, "the hand matrix of " + what))
+        if (!readMatrix(flagsCopy, flagsCopy.tokens.size(), gesture.handMatrix, "the hand matrix of " + what)) {
+            skipGestureRest();
             return;
+        }
         if (const Line* hand = cursor_.peek(); hand && hand->is(0, "RightHandGeom:")) {
             if (arity(*hand, 2, 2, "RightHandGeom: true|false")) {
                 bool right = false;
@@ -573,7 +633,7 @@ void Reader::readBehaviors(const Line& header)
 {
     (void)header;
     while (const Line* line = cursor_.peek()) {
-        if (cursor_.stopped() || sectionHeader(*line))
+        if (cursor_.stopped() || sectionHeader(*line) || isUnknownSectionHeader(*line))
             return;
         if (line->is(0, "END")) {
             if (cursor_.onlyCommentsAfterPeeked())
@@ -621,7 +681,7 @@ void Reader::readBehavior(const Line& header)
         }
         behavior.plan.push_back(instruction(*cursor_.next()));
     }
-    sink_.error({cursor_.lastLineNumber(), 1}, opened() + "; the file may be truncated");
+    truncated(opened() + "; the file may be truncated");
 }
 
 Instruction Reader::instruction(const Line& line)
@@ -752,6 +812,34 @@ void Reader::readStateMachine(const Line& header)
     object_.stateMachines.push_back(std::move(machine));
 }
 
+// A known section written wrongly: say how it is written, then read past it.
+void Reader::badHeader(const Line& header)
+{
+    const Line copy = header;
+    const auto word = copy.tokens[0].text;
+    if (!knownKeyword(word)) {
+        sink_.error(copy.start(), "unknown section " + inQuotes(word) + "; did you mean " + upper(word) + "?");
+    } else if (word == "DESCRIPTION" && copy.tokens.size() == 1) {
+        sink_.error(copy.start(), "DESCRIPTION needs a word after it: the type of its text (DESCRIPTION type)");
+    } else if (word == "STATEMACHINE" && copy.tokens.size() == 1) {
+        sink_.error(copy.start(), "STATEMACHINE needs a word after it: the machine's name (STATEMACHINE name)");
+    } else {
+        const std::size_t extra = copy.tokens.size() > 2 || word == "DESCRIPTION" || word == "STATEMACHINE" ? 2 : 1;
+        sink_.error(copy.at(extra), "unexpected " + inQuotes(copy.tokens[extra].text) + " after " +
+                                        std::string(word) + "; a section name stands alone on its line");
+    }
+    skipSection(copy);
+}
+
+void Reader::skipSection(const Line& header)
+{
+    std::vector<Line> lines;
+    if (!cursor_.rawUntilEnd(lines))
+        reportMissingEnd(header, nullptr);
+    else
+        cursor_.next();
+}
+
 void Reader::readUnknownSection(const Line& header)
 {
     const std::string name(header.tokens[0].text);
@@ -778,8 +866,8 @@ void Reader::readUnknownSection(const Line& header)
         object_.unknownSections.push_back(std::move(section));
     }
     if (!closed)
-        sink_.error({cursor_.lastLineNumber(), 1}, "section " + name + " (line " + std::to_string(location.line) +
-                                                       ") has no END; the file may be truncated");
+        truncated("section " + name + " (line " + std::to_string(location.line) +
+                  ") has no END; the file may be truncated");
     else if (const Line* end = cursor_.next())
         checkEnd(*end);
 }

@@ -189,8 +189,12 @@ std::string Writer::write(const SmartObject& object)
             padded(command.name, command.location, "command name", nameWidth);
             padded(command.action, command.actionLocation, "action name", nameWidth);
             padded(command.part, command.partLocation, "part name", nameWidth);
-            const double values[] = {command.ini, command.end, command.inc};
-            numbers(values, 3);
+            for (const double value : {command.ini, command.end}) {
+                const auto text = formatLegacyNumber(value);
+                out_ += text;
+                out_.append(text.size() < 9 ? 9 - text.size() : 1, ' ');
+            }
+            number(command.inc);
             newline();
         }
         end(Section::Commands);

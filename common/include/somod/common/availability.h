@@ -10,7 +10,8 @@ namespace somod {
 
 // Whether a behavior can be selected by a user now (thesis 4.4.4): it must be user
 // selectable, and the first CheckVar of its own plan must hold for the current variable
-// values. A UseIndex right before that CheckVar applies to it.
+// values. A UseIndex before that CheckVar applies to it when no other indexed instruction
+// comes in between.
 struct Availability {
     bool available = false;
     const Instruction* deciding = nullptr;  // the CheckVar that decided, if any
