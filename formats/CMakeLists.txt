@@ -4,6 +4,13 @@ add_library(somod_formats
   src/format.cpp
   src/registry.cpp
   src/json/jsonformat.cpp
+  src/json/jsonparser.cpp
+  src/json/jsonplan.cpp
+  src/json/jsonreader.cpp
+  src/json/jsonrecord.cpp
+  src/json/jsonsyntax.cpp
+  src/json/jsontext.cpp
+  src/json/jsonwriter.cpp
   src/legacy/legacyformat.cpp
   src/legacy/legacylexer.cpp
   src/legacy/legacyreader.cpp

@@ -34,6 +34,7 @@ somod_test(formats_tests unit
   formats/fileio_test.cpp
   formats/robustness_test.cpp
   formats/malformed_test.cpp
+  formats/jsonformat_test.cpp
   LIBS somod::formats)
 
 add_subdirectory(sotool)
