@@ -125,13 +125,22 @@ Catalog::Catalog()
         specs_.push_back({raw.op, raw.name, raw.group, parseParams(raw.params), raw.user, raw.isLong,
                           raw.indexed, raw.help});
     for (std::size_t i = 0; i < specs_.size(); ++i)
-        byName_.emplace(specs_[i].name, i);
+    {
+        const auto length = specs_[i].name.size();
+        if (byLength_.size() <= length)
+            byLength_.resize(length + 1);
+        byLength_[length].push_back(i);
+    }
 }
 
 const InstructionSpec* Catalog::find(std::string_view name) const
 {
-    const auto it = byName_.find(name);
-    return it == byName_.end() ? nullptr : &specs_[it->second];
+    if (name.size() >= byLength_.size())
+        return nullptr;
+    for (const auto index : byLength_[name.size()])
+        if (specs_[index].name == name)
+            return &specs_[index];
+    return nullptr;
 }
 
 const InstructionSpec* Catalog::findIgnoringCase(std::string_view name) const

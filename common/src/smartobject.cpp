@@ -7,11 +7,14 @@ namespace somod {
 BehaviorType behaviorType(const Behavior& behavior)
 {
     // ObjectControl wins over Private; the validator reports a plan that holds both.
+    const auto& catalog = Catalog::instance();
+    const auto objectControl = catalog.spec(Op::ObjectControl).name;
+    const auto privateMarker = catalog.spec(Op::Private).name;
     BehaviorType type = BehaviorType::UserSelectable;
     for (const auto& instruction : behavior.plan) {
-        if (instruction.name == Catalog::instance().spec(Op::ObjectControl).name)
+        if (instruction.name == objectControl)
             return BehaviorType::ObjectControl;
-        if (instruction.name == Catalog::instance().spec(Op::Private).name)
+        if (instruction.name == privateMarker)
             type = BehaviorType::Private;
     }
     return type;

@@ -65,20 +65,14 @@ CallGraph::CallGraph(Context& context)
 
 void CallGraph::collect()
 {
-    const auto& catalog = Catalog::instance();
     const auto variants = indexedVariants(context_.object);
-    struct Site {
-        std::uint32_t caller;
-        std::vector<std::uint32_t> callees;
-        const Instruction* site;
-        bool longBefore;
-    };
-    std::vector<Site> sites;
     for (std::uint32_t b = 0; b < behaviors_.size(); ++b) {
         bool pendingIndex = false;
         bool longSoFar = false;
-        for (const auto& instruction : behaviors_[b].plan) {
-            const InstructionSpec* spec = catalog.find(instruction.name);
+        const auto& plan = behaviors_[b].plan;
+        for (std::size_t i = 0; i < plan.size(); ++i) {
+            const auto& instruction = plan[i];
+            const InstructionSpec* spec = context_.spec(b, i);
             if (!spec)
                 continue;
             const bool indexed = spec->indexed && pendingIndex;
@@ -94,21 +88,19 @@ void CallGraph::collect()
                 userInstruction_[b] = &instruction;
             if (spec->op != Op::DoBh || instruction.args.size() != 1)
                 continue;
-            Site site{b, {}, &instruction, longSoFar};
+            const auto call = [&](std::uint32_t callee) {
+                callsBy_[b].push_back(static_cast<std::uint32_t>(calls_.size()));
+                callersBy_[callee].push_back(b);
+                calls_.push_back({b, callee, &instruction, longSoFar});
+            };
             for (const auto callee : context_.names.findAll(FeatureKind::Behavior, instruction.args[0].text))
-                site.callees.push_back(callee);
+                call(callee);
             if (indexed)
                 if (const auto it = variants.find(instruction.args[0].text); it != variants.end())
-                    site.callees.insert(site.callees.end(), it->second.begin(), it->second.end());
-            sites.push_back(std::move(site));
+                    for (const auto callee : it->second)
+                        call(callee);
         }
     }
-    for (const auto& site : sites)
-        for (const auto callee : site.callees) {
-            callsBy_[site.caller].push_back(static_cast<std::uint32_t>(calls_.size()));
-            callersBy_[callee].push_back(site.caller);
-            calls_.push_back({site.caller, callee, site.site, site.longBefore});
-        }
     // A call is yielded when a long instruction, or a call that may run one, comes before it.
     const auto mayYield = callersOf(hasLong_);
     for (std::uint32_t b = 0; b < behaviors_.size(); ++b) {
@@ -279,7 +271,7 @@ void CallGraph::checkUsersOfObjectControl()
     for (std::uint32_t b = 0; b < behaviors_.size(); ++b) {
         if (context_.stopped())
             return;
-        if (behaviorType(behaviors_[b]) != BehaviorType::ObjectControl)
+        if (context_.types[b] != BehaviorType::ObjectControl)
             continue;
         for (const auto c : callsBy_[b]) {
             const auto& call = calls_[c];

@@ -5,6 +5,7 @@
 #include <string_view>
 #include <unordered_set>
 
+#include "somod/common/catalog.h"
 #include "somod/common/diagnostic.h"
 #include "somod/common/nametable.h"
 #include "somod/common/smartobject.h"
@@ -20,27 +21,41 @@ inline std::string inQuotes(std::string_view text)
 // What the checks share: the object, its names, where diagnostics go, and which names the
 // plans use (for the warnings about unused features).
 struct Context {
-    Context(const SmartObject& o, DiagnosticSink& s, const ValidationOptions& opts)
-        : object(o), names(o), sink(s), options(opts) {}
+    Context(const SmartObject& o, DiagnosticSink& s, const ValidationOptions& opts);
 
     const SmartObject& object;
     const NameTable names;
     DiagnosticSink& sink;
     const ValidationOptions& options;
 
-    // Names used by plans, by kind; and names used by instructions under UseIndex, whose
-    // name_<n> variants count as used too.
-    std::array<std::unordered_set<std::string_view>, featureKindCount> used;
+    // The catalog entry of each instruction (null when it has none), looked up once by
+    // checkPlans: specs[planStart[b] + i] is for instruction i of behavior b.
+    std::vector<const InstructionSpec*> specs;
+    std::vector<std::size_t> planStart;
+    // Each behavior's type, found in the same pass (behaviorType() would read every plan again).
+    std::vector<BehaviorType> types;
+    const InstructionSpec* spec(std::size_t behavior, std::size_t instruction) const
+    {
+        return specs[planStart[behavior] + instruction];
+    }
+
+    // Which features something refers to, by kind and index; and the names used under
+    // UseIndex, whose name_<n> variants count as used too.
+    std::array<std::vector<char>, featureKindCount> used;
     std::array<std::unordered_set<std::string_view>, featureKindCount> usedIndexed;
 
     void error(SourceLocation where, std::string message) { sink.error(where, std::move(message)); }
     void warning(SourceLocation where, std::string message) { sink.warning(where, std::move(message)); }
-    void use(FeatureKind kind, std::string_view name, bool indexed)
+    // Marks the features of `kind` named `name` as used; returns whether there is one.
+    bool use(FeatureKind kind, std::string_view name, bool indexed)
     {
         const auto k = static_cast<std::size_t>(kind);
-        used[k].insert(name);
         if (indexed)
             usedIndexed[k].insert(name);
+        const auto found = names.findAll(kind, name);
+        for (const auto index : found)
+            used[k][index] = 1;
+        return !found.empty();
     }
     bool stopped() const { return sink.full(); }
 };
@@ -50,8 +65,8 @@ void checkParts(Context& context);
 void checkActions(Context& context);
 void checkCommands(Context& context);
 void checkGestures(Context& context);
+void checkPlans(Context& context);  // before the checks that use specs and types
 void checkStateMachines(Context& context);
-void checkPlans(Context& context);
 void checkCalls(Context& context);
 void checkUnused(Context& context);
 

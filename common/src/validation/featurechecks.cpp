@@ -225,7 +225,7 @@ void checkStateMachines(Context& context)
             if (!behavior)
                 context.error(transition.location, "a transition of " + what + " names no behavior " +
                                                        inQuotes(transition.interaction));
-            else if (behaviorType(context.object.behaviors[*behavior]) != BehaviorType::UserSelectable)
+            else if (context.types[*behavior] != BehaviorType::UserSelectable)
                 context.warning(transition.location, "a transition of " + what + " is labelled by " +
                                                          inQuotes(transition.interaction) +
                                                          ", which users cannot select");

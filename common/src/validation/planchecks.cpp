@@ -49,13 +49,13 @@ struct OpenBlock {
 
 class PlanChecker {
 public:
-    PlanChecker(Context& context, const Behavior& behavior)
-        : context_(context), behavior_(behavior), type_(behaviorType(behavior)) {}
+    PlanChecker(Context& context, std::size_t index)
+        : context_(context), index_(index), behavior_(context.object.behaviors[index]) {}
 
     void check();
 
 private:
-    void instruction(const Instruction& instruction);
+    void instruction(const Instruction& instruction, const InstructionSpec* spec);
     bool arity(const Instruction& instruction, const InstructionSpec& spec);
     void argument(const Instruction& instruction, const ParamSpec& param, const Argument& arg, bool indexed);
     void reference(const Instruction& instruction, FeatureKind kind, std::string_view name, SourceLocation where,
@@ -64,8 +64,9 @@ private:
     void markUsed(const Instruction& instruction, const InstructionSpec* likely);
 
     Context& context_;
+    std::size_t index_;
     const Behavior& behavior_;
-    BehaviorType type_;
+    std::vector<const Instruction*> userInstructions_;
     std::vector<OpenBlock> blocks_;
     const Instruction* pendingIndex_ = nullptr;
     const Instruction* firstPrivate_ = nullptr;
@@ -76,11 +77,23 @@ void PlanChecker::check()
 {
     if (behavior_.plan.empty())
         context_.warning(behavior_.location, "behavior " + inQuotes(behavior_.name) + " has no instructions");
+    const auto& catalog = Catalog::instance();
     for (const auto& instruction : behavior_.plan) {
         if (context_.stopped())
             return;
-        this->instruction(instruction);
+        const InstructionSpec* spec = catalog.find(instruction.name);
+        context_.specs.push_back(spec);
+        this->instruction(instruction, spec);
     }
+    // Markers may stand anywhere in a plan, so the type is known only now.
+    const auto type = firstObjectControl_ ? BehaviorType::ObjectControl
+                      : firstPrivate_     ? BehaviorType::Private
+                                          : BehaviorType::UserSelectable;
+    context_.types.push_back(type);
+    if (type == BehaviorType::ObjectControl)
+        for (const auto* user : userInstructions_)
+            context_.error(user->location, "object control behavior " + inQuotes(behavior_.name) + " cannot use " +
+                                               user->name + ": object control behaviors run without a user");
     for (const auto& block : blocks_)
         context_.error(block.location, "this If has no EndIf before the end of behavior " + inQuotes(behavior_.name));
     if (pendingIndex_)
@@ -94,10 +107,9 @@ void PlanChecker::check()
                            ") and ObjectControl; a behavior has one type");
 }
 
-void PlanChecker::instruction(const Instruction& instruction)
+void PlanChecker::instruction(const Instruction& instruction, const InstructionSpec* spec)
 {
     const auto& catalog = Catalog::instance();
-    const InstructionSpec* spec = catalog.find(instruction.name);
     if (!spec) {
         std::string message = "unknown instruction " + inQuotes(instruction.name);
         const InstructionSpec* close = catalog.findIgnoringCase(instruction.name);
@@ -124,10 +136,8 @@ void PlanChecker::instruction(const Instruction& instruction)
         else
             first = &instruction;
     }
-    if (spec->user && type_ == BehaviorType::ObjectControl)
-        context_.error(instruction.location, "object control behavior " + inQuotes(behavior_.name) + " cannot use " +
-                                                 std::string(spec->name) +
-                                                 ": object control behaviors run without a user");
+    if (spec->user)
+        userInstructions_.push_back(&instruction);
 
     bool indexed = false;
     if (op == Op::UseIndex) {
@@ -216,8 +226,7 @@ void PlanChecker::argument(const Instruction& instruction, const ParamSpec& para
 void PlanChecker::reference(const Instruction& instruction, FeatureKind kind, std::string_view name,
                             SourceLocation where, bool indexed)
 {
-    context_.use(kind, name, indexed);
-    if (context_.names.contains(kind, name))
+    if (context_.use(kind, name, indexed))
         return;
     std::string message = instruction.name + " names no " + std::string(toString(kind)) + " " + inQuotes(name);
     if (kind == FeatureKind::Variable && parseNumber(name).ok())
@@ -283,11 +292,14 @@ void PlanChecker::flow(const Instruction& instruction, Op op)
 
 void checkPlans(Context& context)
 {
-    for (const auto& behavior : context.object.behaviors) {
-        if (context.stopped())
-            return;
-        PlanChecker(context, behavior).check();
+    const auto count = context.object.behaviors.size();
+    context.planStart.reserve(count + 1);
+    context.types.reserve(count);
+    for (std::size_t b = 0; b < count && !context.stopped(); ++b) {
+        context.planStart.push_back(context.specs.size());
+        PlanChecker(context, b).check();
     }
+    context.planStart.push_back(context.specs.size());
 }
 
 }  // namespace somod::validation

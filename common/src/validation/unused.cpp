@@ -20,18 +20,20 @@ bool usedThroughIndex(const Context& context, FeatureKind kind, std::string_view
     return bases.contains(name.substr(0, underscore));
 }
 
-bool isUsed(const Context& context, FeatureKind kind, std::string_view name)
+bool isUsed(const Context& context, FeatureKind kind, std::size_t index, std::string_view name)
 {
-    return context.used[static_cast<std::size_t>(kind)].contains(name) || usedThroughIndex(context, kind, name);
+    return context.used[static_cast<std::size_t>(kind)][index] || usedThroughIndex(context, kind, name);
 }
 
+// Once per name: several position slots or command lines share one.
 template <typename Feature>
 void warnUnused(Context& context, const std::vector<Feature>& features, FeatureKind kind, const std::string& why)
 {
-    std::unordered_set<std::string_view> reported;
-    for (const auto& feature : features)
-        if (!isUsed(context, kind, feature.name) && reported.insert(feature.name).second)
+    for (std::size_t i = 0; i < features.size(); ++i) {
+        const auto& feature = features[i];
+        if (!isUsed(context, kind, i, feature.name) && context.names.findAll(kind, feature.name).front() == i)
             context.warning(feature.location, std::string(toString(kind)) + " " + inQuotes(feature.name) + " " + why);
+    }
 }
 
 }  // namespace
@@ -48,12 +50,13 @@ void checkUnused(Context& context)
     warnUnused(context, o.positions, FeatureKind::Position, "is not used by any behavior");
     warnUnused(context, o.gestures, FeatureKind::Gesture, "is not used by any behavior");
     warnUnused(context, o.variables, FeatureKind::Variable, "is not used by any behavior");
-    std::unordered_set<std::string_view> reported;
-    for (const auto& behavior : o.behaviors)
-        if (behaviorType(behavior) == BehaviorType::Private && !isUsed(context, FeatureKind::Behavior, behavior.name) &&
-            reported.insert(behavior.name).second)
+    for (std::size_t i = 0; i < o.behaviors.size(); ++i) {
+        const auto& behavior = o.behaviors[i];
+        if (context.types[i] == BehaviorType::Private && !isUsed(context, FeatureKind::Behavior, i, behavior.name) &&
+            context.names.findAll(FeatureKind::Behavior, behavior.name).front() == i)
             context.warning(behavior.location, "private behavior " + inQuotes(behavior.name) +
                                                    " is never called: no DoBh names it");
+    }
 }
 
 }  // namespace somod::validation

@@ -1,6 +1,5 @@
 #include "somod/common/validator.h"
 
-#include <unordered_map>
 
 #include "context.h"
 #include "somod/common/names.h"
@@ -12,19 +11,22 @@ namespace {
 template <typename Feature>
 void checkFeatureNames(Context& context, const std::vector<Feature>& features, FeatureKind kind, bool unique)
 {
-    std::unordered_map<std::string_view, std::uint32_t> firstLine;
-    for (const auto& feature : features) {
+    for (std::size_t i = 0; i < features.size(); ++i) {
+        const auto& feature = features[i];
         if (const auto problem = nameProblem(feature.name); !problem.empty()) {
             context.error(feature.location,
                           std::string(toString(kind)) + " name " + inQuotes(feature.name) + " " + std::string(problem));
             continue;
         }
-        const auto [it, inserted] = firstLine.try_emplace(feature.name, feature.location.line);
-        if (!inserted && unique)
+        if (!unique)
+            continue;
+        const auto first = context.names.findAll(kind, feature.name).front();
+        if (first != i) {
+            const auto line = features[first].location.line;
             context.error(feature.location, "duplicate " + std::string(toString(kind)) + " name " +
                                                 inQuotes(feature.name) +
-                                                (it->second ? "; the first is on line " + std::to_string(it->second)
-                                                            : std::string()));
+                                                (line ? "; the first is on line " + std::to_string(line) : std::string()));
+        }
     }
 }
 
@@ -47,14 +49,27 @@ void checkNames(Context& context)
 
 }  // namespace validation
 
+namespace validation {
+
+Context::Context(const SmartObject& o, DiagnosticSink& s, const ValidationOptions& opts)
+    : object(o), names(o), sink(s), options(opts)
+{
+    const std::size_t counts[] = {o.parts.size(),     o.actions.size(),   o.commands.size(),  o.positions.size(),
+                                  o.gestures.size(),  o.variables.size(), o.behaviors.size(), o.stateMachines.size()};
+    for (std::size_t k = 0; k < used.size(); ++k)
+        used[k].assign(counts[k], 0);
+}
+
+}  // namespace validation
+
 void validate(const SmartObject& object, DiagnosticSink& sink, const ValidationOptions& options)
 {
     validation::Context context(object, sink, options);
     using Check = void (*)(validation::Context&);
     static constexpr Check checks[] = {
         validation::checkNames,    validation::checkParts,         validation::checkActions,
-        validation::checkCommands, validation::checkGestures,      validation::checkStateMachines,
-        validation::checkPlans,    validation::checkCalls,         validation::checkUnused,
+        validation::checkCommands, validation::checkGestures,      validation::checkPlans,
+        validation::checkStateMachines, validation::checkCalls,    validation::checkUnused,
     };
     for (const auto check : checks) {
         if (context.stopped())

@@ -4,7 +4,6 @@
 #include <optional>
 #include <span>
 #include <string_view>
-#include <unordered_map>
 #include <vector>
 
 namespace somod {
@@ -61,7 +60,8 @@ public:
 private:
     Catalog();
     std::vector<InstructionSpec> specs_;
-    std::unordered_map<std::string_view, std::size_t> byName_;
+    // Specs by name length: a plan instruction is found with a few short compares, no hashing.
+    std::vector<std::vector<std::size_t>> byLength_;
 };
 
 inline const InstructionSpec* findInstruction(std::string_view name) { return Catalog::instance().find(name); }

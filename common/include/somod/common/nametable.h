@@ -6,7 +6,6 @@
 #include <span>
 #include <string>
 #include <string_view>
-#include <unordered_map>
 #include <vector>
 
 #include "somod/common/smartobject.h"
@@ -33,16 +32,36 @@ public:
     std::string_view indexed(FeatureKind kind, std::string_view name, double index, std::string& buffer) const;
 
 private:
-    struct Hash {
-        using is_transparent = void;
-        std::size_t operator()(std::string_view text) const noexcept { return std::hash<std::string_view>{}(text); }
+    // One distinct name: its first feature, and when several features share the name
+    // (position slots, command lines) the list of all of them in `shared_`.
+    struct Entry {
+        std::uint32_t offset = 0;  // of the name in `text_`
+        std::uint32_t length = 0;
+        std::uint32_t first = 0;
+        std::uint32_t shared = noShared;
     };
-    using Map = std::unordered_map<std::string_view, std::vector<std::uint32_t>, Hash, std::equal_to<>>;
+    static constexpr std::uint32_t noShared = UINT32_MAX;
+    // An open-addressing table of one kind: slots hold a name's hash and its entry + 1
+    // (0 is empty). The names are copied into one block of text, so that a lookup touches
+    // the table's few compact arrays and not the features spread over the object's memory.
+    struct Slot {
+        std::uint32_t hash = 0;
+        std::uint32_t entry = 0;
+    };
+    struct Table {
+        std::vector<Slot> slots;
+        std::vector<Entry> entries;
+        std::vector<std::string_view> names;
+    };
 
-    void add(FeatureKind kind, std::string_view name, std::size_t index);
+    template <typename Feature>
+    void addAll(FeatureKind kind, const std::vector<Feature>& features);
+    const Entry* entry(FeatureKind kind, std::string_view name) const;
+    std::string_view nameOf(const Entry& entry) const { return {text_.data() + entry.offset, entry.length}; }
 
-    std::array<Map, featureKindCount> maps_;
-    std::array<std::vector<std::string_view>, featureKindCount> names_;
+    std::array<Table, featureKindCount> tables_;
+    std::vector<std::vector<std::uint32_t>> shared_;
+    std::vector<char> text_;
 };
 
 }  // namespace somod
