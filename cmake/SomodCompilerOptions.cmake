@@ -23,3 +23,13 @@ find_program(SOMOD_CCACHE ccache)
 if(SOMOD_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
   set(CMAKE_CXX_COMPILER_LAUNCHER "${SOMOD_CCACHE}" CACHE STRING "" FORCE)
 endif()
+
+# The fuzz build instruments every library for coverage; the fuzz targets add the driver.
+if(SOMOD_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SOMOD_FUZZ needs clang (the fuzz preset sets CMAKE_CXX_COMPILER=clang++)")
+  endif()
+  target_compile_options(somod_options INTERFACE
+    -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  target_link_options(somod_options INTERFACE -fsanitize=address,undefined)
+endif()

@@ -1,1 +1,11 @@
+# Benchmark programs (SPEC.md section 8): each measures somod side by side with a named peer
+# in one run and prints the ratios; --quick runs in under a minute.
+find_package(benchmark REQUIRED)
 
+add_library(somod_bench_support STATIC benchreport.cpp generate.cpp)
+target_include_directories(somod_bench_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(somod_bench_support PUBLIC somod::formats benchmark::benchmark
+                      PRIVATE nlohmann_json::nlohmann_json somod::options)
+
+add_executable(bench_formats bench_formats.cpp)
+target_link_libraries(bench_formats PRIVATE somod_bench_support nlohmann_json::nlohmann_json somod::options)

@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages somod needs to build and test. Safe to run again.
+set -euo pipefail
+
+packages=(
+  build-essential cmake ninja-build ccache git     # tool chain
+  clang libclang-rt-14-dev                         # libFuzzer and the sanitizer runtimes
+  libgtest-dev libgmock-dev libbenchmark-dev       # tests and benchmarks
+  libeigen3-dev nlohmann-json3-dev                 # libraries of common/ and formats/
+  python3 python3-jsonschema                       # checks the JSON files against the schema
+)
+
+missing=()
+for package in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed" || missing+=("$package")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  exit 0
+fi
+
+sudo=""
+if [ "$(id -u)" -ne 0 ]; then
+  sudo="sudo"
+fi
+echo "Installing: ${missing[*]}"
+$sudo apt-get update -qq
+DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"

@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# Builds and runs every test: the CI build with warnings as errors, the quick benchmarks,
+# the sanitizer build of the core libraries and their tests, and a short fuzzing run.
+# Installs what it needs first. This is the README's test command and all that CI runs.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+scripts/install-deps.sh
+
+step() { printf '\n=== %s\n' "$*"; }
+
+step "build (warnings are errors) and test"
+cmake --preset ci >/dev/null
+cmake --build --preset ci
+ctest --preset ci -j "$(nproc)"
+
+step "benchmarks, quick (they must run; no timing is asserted)"
+for bench in build/ci/tests/bench/bench_*; do
+  [ -x "$bench" ] && "$bench" --quick | tail -n 1
+done
+
+step "AddressSanitizer + UndefinedBehaviorSanitizer build and test"
+cmake --preset asan >/dev/null
+cmake --build --preset asan
+ctest --preset asan -j "$(nproc)"
+
+step "fuzzing the readers under ASan + UBSan"
+cmake --preset fuzz >/dev/null
+cmake --build --preset fuzz
+scripts/fuzz.sh "${SOMOD_FUZZ_SECONDS:-45}"
+
+step "all tests passed"

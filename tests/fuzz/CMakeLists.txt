@@ -1,0 +1,7 @@
+# libFuzzer targets for the readers (configure with the fuzz preset). Each runs the whole
+# pipeline on what the reader accepts: validation, writing, and reading back.
+foreach(target fuzz_legacy_reader fuzz_json_reader)
+  add_executable(${target} ${target}.cpp)
+  target_link_libraries(${target} PRIVATE somod::formats somod::options)
+  target_link_options(${target} PRIVATE -fsanitize=fuzzer)
+endforeach()
