@@ -42,3 +42,13 @@ add_subdirectory(sotool)
 if(SOMOD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
+
+# The golden JSON files follow the published schema (Debian's python3-jsonschema).
+find_program(SOMOD_SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(SOMOD_SYSTEM_PYTHON)
+  file(GLOB SOMOD_GOLDEN_JSON ${CMAKE_CURRENT_SOURCE_DIR}/golden/*.json)
+  add_test(NAME JsonSchema.GoldenFilesFollowTheSchema
+           COMMAND ${SOMOD_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/schema/check_schema.py
+                   ${PROJECT_SOURCE_DIR}/resources/schema/somod-1.schema.json ${SOMOD_GOLDEN_JSON})
+  set_tests_properties(JsonSchema.GoldenFilesFollowTheSchema PROPERTIES LABELS unit)
+endif()

@@ -4,7 +4,6 @@
 #include <array>
 #include <charconv>
 #include <cmath>
-#include <cstdio>
 
 namespace somod {
 namespace {
@@ -65,11 +64,13 @@ ParsedNumber parseNumber(std::string_view text)
 std::string formatLegacyNumber(double value)
 {
     std::array<char, 64> buffer{};
-    for (const int decimals : {2, 6}) {
-        if (std::fabs(value) < 1e15) {
-            const auto size = std::snprintf(buffer.data(), buffer.size(), "%.*f", decimals, value);
-            if (size > 0 && readsBackAs(buffer.data(), static_cast<std::size_t>(size), value))
-                return std::string(buffer.data(), static_cast<std::size_t>(size));
+    if (std::fabs(value) < 1e15) {
+        for (const int decimals : {2, 6}) {
+            const auto end = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value,
+                                           std::chars_format::fixed, decimals).ptr;
+            const auto size = static_cast<std::size_t>(end - buffer.data());
+            if (readsBackAs(buffer.data(), size, value))
+                return std::string(buffer.data(), size);
         }
     }
     return formatShortestNumber(value);

@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <map>
+#include <vector>
 #include <nlohmann/json.hpp>
 
 #include "benchreport.h"
@@ -46,12 +47,30 @@ public:
     std::map<std::string, double> medians;
 };
 
-template <typename Work>
-void add(const std::string& name, bool quick, Work work)
+// Evicts the caches by writing a buffer larger than them, outside the timed region, so that
+// a small and a large input are both measured from memory, as after a read.
+void evictCaches()
 {
-    benchmark::RegisterBenchmark(name.c_str(), [work](benchmark::State& state) {
-        for (auto _ : state)
+    static std::vector<char> buffer(std::size_t{512} << 20);
+    static char round = 0;
+    ++round;
+    for (std::size_t i = 0; i < buffer.size(); i += 64)
+        buffer[i] = round;
+    benchmark::ClobberMemory();
+}
+
+template <typename Work>
+void add(const std::string& name, bool quick, Work work, bool cold = false)
+{
+    benchmark::RegisterBenchmark(name.c_str(), [work, cold](benchmark::State& state) {
+        for (auto _ : state) {
+            if (cold) {
+                state.PauseTiming();
+                evictCaches();
+                state.ResumeTiming();
+            }
             work();
+        }
     })
         ->Unit(benchmark::kMillisecond)
         ->MinTime(quick ? 0.05 : 0.5)
@@ -84,7 +103,8 @@ int main(int argc, char** argv)
     add("json_read", quick, [&] { benchmark::DoNotOptimize(JsonFormat().read(base.jsonText, "bench.json")); });
     add("nlohmann_parse", quick, [&] { benchmark::DoNotOptimize(nlohmann::json::parse(base.jsonText)); });
     add("validate", quick, [&] { benchmark::DoNotOptimize(validate(base.object, "bench.so")); });
-    add("validate_10x", quick, [&] { benchmark::DoNotOptimize(validate(large.object, "bench.so")); });
+    add("validate_cold", quick, [&] { benchmark::DoNotOptimize(validate(base.object, "bench.so")); }, true);
+    add("validate_10x_cold", quick, [&] { benchmark::DoNotOptimize(validate(large.object, "bench.so")); }, true);
     add("legacy_write", quick, [&] { benchmark::DoNotOptimize(LegacyFormat().write(base.object, "bench.so")); });
     add("json_write", quick, [&] { benchmark::DoNotOptimize(JsonFormat().write(base.object, "bench.json")); });
     add("nlohmann_dump", quick, [&] { benchmark::DoNotOptimize(dom.dump(2)); });
@@ -100,8 +120,8 @@ int main(int argc, char** argv)
                      t["nlohmann_parse"], "nlohmann::json::parse 3.11", "ms", 1.0},
                     {"JSON read to the model vs json::parse to a DOM, " + size, t["json_read"], t["nlohmann_parse"],
                      "nlohmann::json::parse 3.11", "ms", std::nullopt},
-                    {"validation, 10x the file, time per 1x of size vs 1x", t["validate_10x"] / 10, t["validate"],
-                     "validation of the 1x file (linear floor)", "ms", 1.2},
+                    {"validation from cold caches, 10x the file, time per 1x of size vs 1x", t["validate_10x_cold"] / 10,
+                     t["validate_cold"], "validation of the 1x file (linear floor)", "ms", 1.2},
                     {"legacy .so read, 10x the file, time per 1x of size vs 1x", t["legacy_read_10x"] / 10,
                      t["legacy_read"], "legacy read of the 1x file (linear floor)", "ms", std::nullopt},
                     {"legacy .so write vs json::dump of the same content, " + size, t["legacy_write"],

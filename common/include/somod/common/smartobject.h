@@ -65,7 +65,15 @@ struct Action {
     double angle = 0;
     SourceLocation location;
     SourceLocation dataLocation;
-    friend bool operator==(const Action&, const Action&) = default;
+    // Only the data of the action's type counts: the formats store nothing else.
+    friend bool operator==(const Action& a, const Action& b)
+    {
+        if (a.name != b.name || a.type != b.type)
+            return false;
+        if (a.type == ActionType::Matrix)
+            return a.matrix == b.matrix;
+        return a.center == b.center && a.axis == b.axis && a.angle == b.angle;
+    }
 };
 
 // Feature 4: one line of a command: an action applied to a part from `ini` to `end` by `inc`

@@ -4,7 +4,7 @@
 
 namespace somod {
 
-// The versioned JSON format (resources/schema/somod-1.schema.json, docs/formats.md), written
+// The versioned JSON format (resources/schema/somod-1.schema.json, docs/formats-json.md), written
 // with canonical key order and number formatting so that diffs stay small.
 class JsonFormat final : public Format {
 public:
