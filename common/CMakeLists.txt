@@ -7,6 +7,7 @@ add_library(somod_common
   src/nametable.cpp
   src/numbers.cpp
   src/smartobject.cpp
+  src/utf8.cpp
   src/validation/callgraph.cpp
   src/validation/featurechecks.cpp
   src/validation/planchecks.cpp

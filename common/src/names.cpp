@@ -68,11 +68,4 @@ std::string_view closestName(std::string_view name, const std::vector<std::strin
     return best;
 }
 
-std::size_t codePointCount(std::string_view text)
-{
-    return static_cast<std::size_t>(std::count_if(text.begin(), text.end(), [](char c) {
-        return (static_cast<unsigned char>(c) & 0xC0) != 0x80;
-    }));
-}
-
 }  // namespace somod

@@ -1,7 +1,6 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
-#include <unistd.h>
 
 #include "somod/formats/fileio.h"
 #include "testpaths.h"
@@ -9,24 +8,12 @@
 namespace somod {
 namespace {
 
-class FileIo : public testing::Test {
+class FileIo : public test::TestFolder {
 protected:
-    void SetUp() override
-    {
-        folder = std::filesystem::temp_directory_path() /
-                 ("somod-fileio-" + std::to_string(::getpid()) + "-" +
-                  testing::UnitTest::GetInstance()->current_test_info()->name());
-        std::filesystem::remove_all(folder);
-        std::filesystem::create_directories(folder);
-    }
-    void TearDown() override { std::filesystem::remove_all(folder); }
-
     std::size_t entries() const
     {
         return static_cast<std::size_t>(std::distance(std::filesystem::directory_iterator(folder), {}));
     }
-
-    std::filesystem::path folder;
 };
 
 TEST_F(FileIo, AtomicWriteReplacesTheFileAndLeavesNothingBehind)

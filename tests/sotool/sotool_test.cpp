@@ -17,19 +17,14 @@ struct Outcome {
     std::string err;
 };
 
-class Sotool : public testing::Test {
+class Sotool : public test::TestFolder {
 protected:
     void SetUp() override
     {
-        folder = std::filesystem::temp_directory_path() /
-                 ("somod-sotool-" + std::to_string(::getpid()) + "-" +
-                  testing::UnitTest::GetInstance()->current_test_info()->name());
-        std::filesystem::remove_all(folder);
-        std::filesystem::create_directories(folder);
+        TestFolder::SetUp();
         for (const auto& name : test::appendixObjects)
             std::filesystem::copy_file(test::templatePath(name), folder / (name + ".so"));
     }
-    void TearDown() override { std::filesystem::remove_all(folder); }
 
     // Runs sotool in the test's folder, so that file names in diagnostics are short.
     Outcome run(const std::string& arguments) const
@@ -47,8 +42,6 @@ protected:
     }
 
     void write(const std::string& name, const std::string& text) const { std::ofstream(folder / name) << text; }
-
-    std::filesystem::path folder;
 };
 
 TEST_F(Sotool, ValidateAcceptsTheTemplatesWithTheirWarnings)

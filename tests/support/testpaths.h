@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <unistd.h>
 #include <string>
 #include <vector>
 
@@ -38,6 +39,23 @@ inline SmartObject readObject(const std::filesystem::path& path)
     EXPECT_TRUE(result.ok()) << path;
     return result.ok() ? std::move(*result.object) : SmartObject{};
 }
+
+// A fresh folder for one test, named after it, removed when the test ends.
+class TestFolder : public testing::Test {
+protected:
+    void SetUp() override
+    {
+        folder = std::filesystem::temp_directory_path() /
+                 ("somod-" + std::to_string(::getpid()) + "-" +
+                  testing::UnitTest::GetInstance()->current_test_info()->test_suite_name() + "-" +
+                  testing::UnitTest::GetInstance()->current_test_info()->name());
+        std::filesystem::remove_all(folder);
+        std::filesystem::create_directories(folder);
+    }
+    void TearDown() override { std::filesystem::remove_all(folder); }
+
+    std::filesystem::path folder;
+};
 
 inline std::vector<std::string> toStrings(const std::vector<Diagnostic>& diagnostics)
 {

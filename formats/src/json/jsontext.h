@@ -5,17 +5,12 @@
 #include <string>
 #include <string_view>
 
+#include "somod/common/utf8.h"
+
 namespace somod::json {
 
 // Text helpers shared by the JSON reader and writer: UTF-8 checks, string literals, and
 // quoting of file content in diagnostics.
-
-// The length of the well-formed UTF-8 sequence at `text[i]` (RFC 3629: no overlong forms, no
-// surrogates, nothing above U+10FFFF), or 0 when the bytes there are not UTF-8.
-std::size_t utf8SequenceLength(std::string_view text, std::size_t i);
-
-// The offset of the first byte of `text` that is not part of well-formed UTF-8, or npos.
-std::size_t firstInvalidUtf8(std::string_view text);
 
 // Appends `text` as a JSON string literal with its quotes: '"' and '\' escaped, control
 // characters as \b \f \n \r \t or \u00XX (and DEL as \u007f, which is invisible in diffs),

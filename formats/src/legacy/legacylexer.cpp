@@ -1,5 +1,7 @@
 #include "legacylexer.h"
 
+#include "somod/common/utf8.h"
+
 #include <algorithm>
 #include <cstdio>
 #include <string>
@@ -8,41 +10,6 @@ namespace somod::legacy {
 namespace {
 
 bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\r'; }
-
-// The length of the UTF-8 sequence starting at `text[i]`, or 0 when it is not valid UTF-8.
-std::size_t utf8Length(std::string_view text, std::size_t i)
-{
-    const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(text[k]); };
-    const auto lead = byte(i);
-    if (lead < 0x80)
-        return 1;
-    std::size_t length = 0;
-    std::uint32_t codePoint = 0;
-    if (lead >= 0xC2 && lead <= 0xDF) {
-        length = 2;
-        codePoint = lead & 0x1Fu;
-    } else if (lead >= 0xE0 && lead <= 0xEF) {
-        length = 3;
-        codePoint = lead & 0x0Fu;
-    } else if (lead >= 0xF0 && lead <= 0xF4) {
-        length = 4;
-        codePoint = lead & 0x07u;
-    } else {
-        return 0;
-    }
-    if (i + length > text.size())
-        return 0;
-    for (std::size_t k = 1; k < length; ++k) {
-        if ((byte(i + k) & 0xC0) != 0x80)
-            return 0;
-        codePoint = (codePoint << 6) | (byte(i + k) & 0x3Fu);
-    }
-    const bool overlong = (length == 3 && codePoint < 0x800) || (length == 4 && codePoint < 0x10000);
-    const bool surrogate = codePoint >= 0xD800 && codePoint <= 0xDFFF;
-    if (overlong || surrogate || codePoint > 0x10FFFF)
-        return 0;
-    return length;
-}
 
 std::string hexByte(unsigned char byte)
 {
@@ -117,7 +84,7 @@ bool LineCursor::scan(Line& line)
                         "unexpected control character " + hexByte(byte) + "; a .so file is text");
             return false;
         }
-        const auto length = utf8Length(text, i);
+        const auto length = utf8SequenceLength(text, i);
         if (length == 0) {
             sink_.error({line.number, column}, "invalid UTF-8 (byte " + hexByte(byte) + ")");
             return false;
@@ -135,7 +102,7 @@ bool LineCursor::scan(Line& line)
     for (std::size_t i = line.commentOffset; i < text.size(); ++column) {
         const auto byte = static_cast<unsigned char>(text[i]);
         const bool control = (byte < 0x20 && byte != '\t' && byte != '\r') || byte == 0x7F;
-        const auto length = control ? 0 : utf8Length(text, i);
+        const auto length = control ? 0 : utf8SequenceLength(text, i);
         if (length == 0) {
             sink_.error({line.number, column}, "comment holds bytes that are not text (" + hexByte(byte) + ")");
             return false;

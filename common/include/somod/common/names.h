@@ -4,6 +4,8 @@
 #include <string_view>
 #include <vector>
 
+#include "somod/common/utf8.h"
+
 namespace somod {
 
 // Feature names are tokens: they are written between spaces in the legacy format and
@@ -14,8 +16,5 @@ inline bool isValidName(std::string_view name) { return nameProblem(name).empty(
 
 // The closest of `candidates` to `name` by edit distance, or empty when none is close.
 std::string_view closestName(std::string_view name, const std::vector<std::string_view>& candidates);
-
-// The number of code points of a UTF-8 string (for columns).
-std::size_t codePointCount(std::string_view text);
 
 }  // namespace somod
