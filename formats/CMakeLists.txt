@@ -11,8 +11,10 @@ add_library(somod_formats
   src/json/jsonsyntax.cpp
   src/json/jsontext.cpp
   src/json/jsonwriter.cpp
+  src/legacy/legacyfeatures.cpp
   src/legacy/legacyformat.cpp
   src/legacy/legacylexer.cpp
+  src/legacy/legacyplans.cpp
   src/legacy/legacyreader.cpp
   src/legacy/legacywriter.cpp
 )
