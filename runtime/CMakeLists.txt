@@ -1,2 +1,20 @@
-# The runtime library comes with the runtime issue; for now this folder holds sotool.
+# The simulation library (no Qt): compiled definitions, instances, plan threads, users.
+add_library(somod_runtime
+  src/definition.cpp
+  src/directuser.cpp
+  src/instance.cpp
+  src/interpreter.cpp
+  src/kinematicactor.cpp
+  src/scenarioplayer.cpp
+  src/scenarioreader.cpp
+  src/scene.cpp
+  src/trace.cpp
+  src/transform.cpp
+  src/user.cpp
+)
+add_library(somod::runtime ALIAS somod_runtime)
+target_include_directories(somod_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(somod_runtime PUBLIC somod::formats Eigen3::Eigen
+                      PRIVATE nlohmann_json::nlohmann_json somod::options)
+
 add_subdirectory(sotool)

@@ -5,7 +5,8 @@ add_executable(sotool
   commandconvert.cpp
   commandinfo.cpp
   commandinteractions.cpp
+  commandplay.cpp
   commandvalidate.cpp
 )
-target_link_libraries(sotool PRIVATE somod::formats nlohmann_json::nlohmann_json somod::options)
+target_link_libraries(sotool PRIVATE somod::runtime nlohmann_json::nlohmann_json somod::options)
 install(TARGETS sotool)

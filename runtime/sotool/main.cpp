@@ -16,6 +16,8 @@ constexpr std::string_view help = R"(sotool: check, convert and inspect smart ob
       the features of an object, counted and named
   sotool interactions FILE [--set VAR=VALUE]... [--all] [--json]
       the user-selectable behaviors available in the given state
+  sotool play SCENARIO.json [--trace FILE.jsonl] [--frames N] [--actor kinematic] [--trust]
+      play a scenario and print its final state as JSON
 
 Diagnostics are one a line: FILE:LINE:COLUMN: error|warning: MESSAGE.
 Exit codes: 0 success, 1 errors in a file, 2 unusable call.
@@ -47,6 +49,6 @@ int main(int argc, char** argv)
     if (command == "interactions")
         return interactions(args);
     if (command == "play")
-        return usageError("play comes with the runtime, which is not built yet");
+        return play(args);
     return usageError("unknown command '" + std::string(command) + "'");
 }

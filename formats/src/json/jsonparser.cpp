@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <utility>
 
-#include "jsondom.h"
+#include "somod/formats/jsondocument.h"
 #include "jsonsyntax.h"
 #include "jsontext.h"
 

@@ -4,7 +4,7 @@
 #include <iterator>
 #include <string>
 
-#include "jsondom.h"
+#include "somod/formats/jsondocument.h"
 #include "jsonkeys.h"
 #include "jsonplan.h"
 #include "jsonrecord.h"

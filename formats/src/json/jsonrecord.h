@@ -5,7 +5,7 @@
 #include <string_view>
 #include <vector>
 
-#include "jsondom.h"
+#include "somod/formats/jsondocument.h"
 #include "somod/common/matrix.h"
 
 namespace somod::json {

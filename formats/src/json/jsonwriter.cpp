@@ -5,7 +5,7 @@
 #include <set>
 #include <vector>
 
-#include "jsondom.h"
+#include "somod/formats/jsondocument.h"
 #include "jsonkeys.h"
 #include "jsontext.h"
 #include "somod/common/catalog.h"

@@ -11,6 +11,7 @@
 
 namespace somod::json {
 
+// JSON with positions, for the JSON format and for other JSON inputs of somod (scenarios).
 // A parsed JSON text as a flat arena of nodes that remember where they were written, so that
 // every model value and every diagnostic can point at its line and column. Children are
 // linked (first child, next sibling), which keeps a node small and needs no recursion.

@@ -1,0 +1,85 @@
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "somod/common/diagnostic.h"
+#include "somod/runtime/scene.h"
+
+namespace somod::runtime {
+
+// A scenario file for `sotool play` (SPEC.md section 7, docs/runtime.md): objects to place,
+// actors, and the requests to make, each at a frame and optionally after another ended.
+struct Scenario {
+    struct Object {
+        std::string name;
+        std::filesystem::path file;  // relative names are relative to the scenario
+        Vector position = Vector::Zero();
+        double yaw = 0;  // degrees about +y
+        SourceLocation location;
+    };
+    struct Actor {
+        std::string name;
+        Vector position = Vector::Zero();
+        double yaw = 0;
+        double speed = 1200;  // mm per second
+        SourceLocation location;
+    };
+    struct Request {
+        std::int64_t frame = 0;
+        std::optional<std::size_t> actor;
+        std::optional<std::size_t> object;
+        std::string interaction;
+        std::optional<Vector> walk;
+        std::optional<std::size_t> after;
+        SourceLocation location;
+        SourceLocation interactionLocation;
+    };
+
+    std::filesystem::path file;
+    std::int64_t frames = 3000;
+    double framesPerSecond = 25;
+    bool trustPython = false;
+    std::vector<Object> objects;
+    std::vector<Actor> actors;
+    std::vector<Request> requests;
+};
+
+// Reads a scenario; reports every mistake with its line and column.
+std::optional<Scenario> readScenario(const std::filesystem::path& file, DiagnosticSink& sink);
+
+// Plays a scenario in a scene: loads each object file once (an invalid object is refused
+// with the validator's diagnostics), places the instances, adds the actors, makes the
+// requests when they are due, and steps until every request has ended and only object
+// control is left, or the frames run out.
+class ScenarioPlayer {
+public:
+    ScenarioPlayer(Scenario scenario, SceneOptions options);
+
+    // False, with diagnostics, when an object cannot be loaded or a request names an
+    // interaction its object does not offer.
+    bool load(DiagnosticSink& sink);
+    // Plays at most `frames` frames (the scenario's own count when not given).
+    void play(std::optional<std::int64_t> frames = std::nullopt);
+
+    // The final state as one JSON object (SPEC.md section 7).
+    std::string finalState() const;
+    const Scene& scene() const { return *scene_; }
+    std::uint32_t requestId(std::size_t scenarioRequest) const { return issued_[scenarioRequest]; }
+
+private:
+    void issueDueRequests();
+
+    Scenario scenario_;
+    SceneOptions options_;
+    std::unique_ptr<Scene> scene_;
+    std::vector<std::uint32_t> instances_;  // by scenario object
+    std::vector<std::uint32_t> users_;      // by scenario actor
+    std::vector<std::uint32_t> issued_;     // scene request of each scenario request, or none
+};
+
+}  // namespace somod::runtime

@@ -1,0 +1,170 @@
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <unordered_map>
+#include <vector>
+
+#include "somod/runtime/definition.h"
+#include "somod/runtime/instance.h"
+#include "somod/runtime/trace.h"
+#include "somod/runtime/user.h"
+#include "somod/runtime/world.h"
+
+namespace somod::runtime {
+
+enum class RequestStatus {
+    Waiting,      // asked for, not started yet (its user is busy with an earlier request)
+    Running,
+    Done,
+    Unavailable,  // not available when it started
+    Stopped,      // a CheckVar of its own behavior ended it
+    Failed,       // an error; the reason says which
+};
+std::string_view toString(RequestStatus status);  // "running", "done", ... (Waiting is "running")
+
+struct RequestState {
+    RequestStatus status = RequestStatus::Waiting;
+    std::string reason;
+    std::optional<std::uint32_t> user;
+    std::uint32_t instance = none;  // none for a walk
+    std::uint32_t behavior = none;
+    std::optional<Vector> walkTo;
+    std::int64_t started = -1;
+    std::int64_t ended = -1;
+    bool ended_() const { return status != RequestStatus::Waiting && status != RequestStatus::Running; }
+};
+
+struct SceneOptions {
+    double framesPerSecond = 25;
+    // A thread that runs more local instructions than this in one frame is stopped: an
+    // endless DoBh recursion or a plan that never reaches a long instruction.
+    std::size_t localInstructionBudget = 10000;
+    std::size_t callDepthLimit = 256;
+    // PythonFunc runs only when the file is trusted and the application gives an
+    // interpreter; otherwise it is skipped and reported.
+    bool trustPython = false;
+    std::function<bool(std::string_view call)> python;
+    TraceSink* trace = nullptr;
+};
+
+// A simulation (thesis chapter 6): smart object instances, their users, and the plan
+// threads of the interactions asked for, stepped at a fixed rate. Deterministic: the same
+// calls give the same frames.
+class Scene final : public World {
+public:
+    explicit Scene(SceneOptions options = {});
+    ~Scene() override;
+    Scene(const Scene&) = delete;
+    Scene& operator=(const Scene&) = delete;
+
+    // Places an instance; its object control behaviors start at the next frame.
+    std::uint32_t place(std::shared_ptr<const Definition> definition, std::string name, const Vector& position,
+                        double yawDegrees);
+    std::uint32_t addUser(std::unique_ptr<SmartObjUser> user);
+
+    // Asks for an interaction (a user-selectable behavior) by a user, or by none for the
+    // object alone. It starts at the next frame, once the user has finished its earlier
+    // requests. Returns the request, or an error message when the behavior is not one to ask for.
+    std::optional<std::uint32_t> request(std::uint32_t instance, std::string_view behavior,
+                                         std::optional<std::uint32_t> user, std::string& error);
+    // Asks a user to walk to a world position (like ACE's vhwalk).
+    std::uint32_t walk(std::uint32_t user, const Vector& target);
+
+    // Runs one frame: start requests, run the plan threads, animate the objects, move the users.
+    void step();
+    std::int64_t frame() const { return frame_; }
+    double secondsPerFrame() const { return 1.0 / options_.framesPerSecond; }
+    // True when every request has ended and only object control threads are left.
+    bool idle() const;
+
+    const RequestState& requestState(std::uint32_t request) const { return requests_[request]; }
+    std::size_t requestCount() const { return requests_.size(); }
+    const Instance& instance(std::uint32_t index) const { return instances_[index]; }
+    std::size_t instanceCount() const { return instances_.size(); }
+    const SmartObjUser& user(std::uint32_t index) const { return *users_[index]; }
+    SmartObjUser& user(std::uint32_t index) { return *users_[index]; }
+    std::size_t userCount() const { return users_.size(); }
+    std::size_t threadCount() const { return threads_.size(); }
+    // What the scene reports that is not an error of a request (a skipped PythonFunc).
+    const std::vector<std::string>& notes() const { return notes_; }
+
+    // The user-selectable behaviors available now (thesis 4.6), in file order.
+    std::vector<std::string_view> interactions(std::uint32_t instance) const;
+
+    // World
+    Affine instanceFrame(std::uint32_t instance) const override;
+    Affine partFrame(std::uint32_t instance, std::uint32_t part) const override;
+    const Gesture& gesture(std::uint32_t instance, std::uint32_t gesture) const override;
+    bool partMoving(std::uint32_t instance, std::uint32_t part) const override;
+    Affine gestureTarget(const GestureTask& task) const override;
+    void reachEnded(const SmartObjUser& user, const GestureTask& task, double errorMm, double errorDeg) override;
+
+private:
+    struct CallFrame {
+        std::uint32_t behavior = 0;
+        std::uint32_t pc = 0;
+        bool tail = false;  // replaced its caller (a DoBh that was the caller's last instruction)
+    };
+    enum class Wait : std::uint8_t { None, User, Command, Variables, UserProperty, Pause };
+    // A plan thread (thesis 5.3): a program counter and a call stack, not an OS thread.
+    struct Thread {
+        std::uint32_t id = 0;
+        std::uint32_t instance = 0;
+        std::uint32_t user = none;
+        std::uint32_t request = none;  // none for object control
+        std::uint32_t root = 0;        // the behavior it started with
+        std::vector<CallFrame> stack;
+        Wait wait = Wait::None;
+        std::uint32_t waitA = 0, waitB = 0;  // what it waits for: variables, a command, a frame
+        std::string_view waitText;
+        std::uint32_t slot = none;  // the position its user was last sent to on this object
+        double index = 0;           // a pending UseIndex
+        bool indexPending = false;
+        bool finished = false;
+        RequestStatus outcome = RequestStatus::Done;
+        std::string reason;
+    };
+
+    void startRequests();
+    void startThread(std::uint32_t instance, std::uint32_t behavior, std::uint32_t user, std::uint32_t request);
+    void run(Thread& thread);
+    bool waitOver(Thread& thread);
+    bool allUsersHave(std::uint32_t instance, std::string_view property) const;
+    // Executes one instruction; returns false when the thread must stop for this frame.
+    bool execute(Thread& thread, const CompiledInstruction& instruction);
+    void endThread(Thread& thread);
+    void fail(Thread& thread, std::string reason);
+    void returnFromBehavior(Thread& thread, bool checkFailed);
+
+    std::uint32_t resolve(Thread& thread, std::uint32_t operand, bool indexed);
+    std::string_view resolvedName(const Instance& instance, FeatureKind kind, std::uint32_t index) const;
+    double& variable(Thread& thread, std::uint32_t operand, bool indexed);
+    void trace(const Thread& thread, const CompiledInstruction& instruction);
+    void event(const Thread& thread, std::string_view name, std::string_view command = {});
+
+    SceneOptions options_;
+    std::vector<Instance> instances_;
+    std::vector<std::unique_ptr<SmartObjUser>> users_;
+    std::vector<std::uint32_t> userRequest_;  // the running request of each user, or none
+    std::unordered_map<const SmartObjUser*, std::uint32_t> userIndex_;
+    std::vector<RequestState> requests_;
+    std::vector<std::uint32_t> waiting_;      // requests not started, in order
+    std::vector<Thread> threads_;
+    struct Restart {
+        std::uint32_t instance, behavior;
+        std::int64_t frame;
+    };
+    std::vector<Restart> restarts_;           // object control behaviors to start again
+    std::vector<std::string> notes_;
+    std::vector<std::uint32_t> ended_;         // scratch: commands that ended this frame
+    std::uint32_t nextThreadId_ = 1;
+    std::int64_t frame_ = 0;
+    const Thread* current_ = nullptr;          // the thread running now, for reachEnded
+};
+
+}  // namespace somod::runtime

@@ -1,0 +1,62 @@
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "somod/runtime/transform.h"
+#include "somod/runtime/world.h"
+
+namespace somod::runtime {
+
+// The user of a smart object (thesis 4.3.3): what the interpreter calls for user
+// instructions. A long instruction (UserGoTo, UserDoGest) starts with goTo() or doGesture()
+// and keeps the user busy() until the user is done; update() advances the user one frame.
+// Local ones (properties, attachment) complete at once. An interaction requested without a
+// user has none: the interpreter then completes every user instruction at once.
+class SmartObjUser {
+public:
+    explicit SmartObjUser(std::string name) : name_(std::move(name)) {}
+    virtual ~SmartObjUser() = default;
+    SmartObjUser(const SmartObjUser&) = delete;
+    SmartObjUser& operator=(const SmartObjUser&) = delete;
+
+    const std::string& name() const { return name_; }
+    virtual Vector position() const = 0;
+    virtual double yaw() const = 0;  // radians about +y, 0 facing +z
+
+    virtual void goTo(const Target& target, World& world) = 0;
+    virtual void doGesture(const GestureTask& task, World& world) = 0;
+    virtual void update(World& world, double seconds) = 0;
+    // Whether the last long instruction is still running.
+    bool busy() const { return busy_; }
+
+    void attachTo(const Attachment& attachment, const World& world);
+    void detach() { attachment_.reset(); }
+    const std::optional<Attachment>& attachment() const { return attachment_; }
+
+    // Properties are lower-cased text; a property may be held several times.
+    void addProperty(std::string_view text);
+    void removeProperty(std::string_view text);
+    std::size_t countProperty(std::string_view text) const;
+    const std::vector<std::string>& properties() const { return properties_; }
+    static std::string lowerCase(std::string_view text);
+
+protected:
+    virtual void setPose(const Vector& position, double yaw) = 0;
+    // Moves the user with its part by the part's motion since the last frame; call once
+    // a frame, after the user's own movement.
+    void ride(const World& world);
+
+    bool busy_ = false;
+
+private:
+    std::string name_;
+    std::optional<Attachment> attachment_;
+    Affine lastPartFrame_ = Affine::Identity();
+    std::vector<std::string> properties_;
+};
+
+}  // namespace somod::runtime

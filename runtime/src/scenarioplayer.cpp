@@ -1,0 +1,200 @@
+#include <cmath>
+#include <map>
+#include <nlohmann/json.hpp>
+
+#include "somod/formats/fileio.h"
+#include "somod/runtime/kinematicactor.h"
+#include "somod/runtime/scenario.h"
+
+namespace somod::runtime {
+namespace {
+
+constexpr double degreesPerRadian = 180.0 / 3.14159265358979323846;
+
+// Rounded for a stable, readable final state: micrometres, millionths of a degree.
+double rounded(double value, double unit)
+{
+    const double r = std::round(value / unit) * unit;
+    return r == 0 ? 0.0 : r;
+}
+
+double degrees(double yaw)
+{
+    double d = std::fmod(yaw * degreesPerRadian, 360.0);
+    if (d <= -180)
+        d += 360;
+    if (d > 180)
+        d -= 360;
+    return rounded(d, 1e-6);
+}
+
+}  // namespace
+
+ScenarioPlayer::ScenarioPlayer(Scenario scenario, SceneOptions options)
+    : scenario_(std::move(scenario)), options_(std::move(options))
+{
+    options_.framesPerSecond = scenario_.framesPerSecond;
+    options_.trustPython = options_.trustPython || scenario_.trustPython;
+}
+
+bool ScenarioPlayer::load(DiagnosticSink& sink)
+{
+    scene_ = std::make_unique<Scene>(options_);
+    // Each file is loaded once and shared by the instances placed from it.
+    std::map<std::filesystem::path, std::shared_ptr<const Definition>> loaded;
+    const auto folder = scenario_.file.parent_path();
+    bool ok = true;
+    for (const auto& object : scenario_.objects) {
+        const auto path = (object.file.is_absolute() ? object.file : folder / object.file).lexically_normal();
+        auto& definition = loaded[path];
+        if (!definition) {
+            auto read = readSmartObject(path);
+            for (auto& diagnostic : read.diagnostics)
+                sink.add(std::move(diagnostic));
+            if (!read.ok()) {
+                sink.error(object.location, "cannot load object '" + object.name + "' from " + path.string());
+                ok = false;
+                continue;
+            }
+            std::vector<Diagnostic> diagnostics;
+            definition = Definition::compile(std::move(*read.object), path.string(), diagnostics);
+            for (auto& diagnostic : diagnostics)
+                if (diagnostic.severity == Severity::Error)
+                    sink.add(std::move(diagnostic));
+            if (!definition) {
+                sink.error(object.location, "object '" + object.name + "' (" + path.string() +
+                                                ") is not valid; it is refused");
+                ok = false;
+                continue;
+            }
+        }
+        instances_.push_back(scene_->place(definition, object.name, object.position, object.yaw));
+    }
+    if (!ok)
+        return false;
+    for (const auto& actor : scenario_.actors) {
+        KinematicActorOptions kinematic;
+        kinematic.speed = actor.speed;
+        users_.push_back(scene_->addUser(std::make_unique<KinematicActor>(
+            actor.name, actor.position, actor.yaw / degreesPerRadian, kinematic)));
+    }
+    // Every interaction must be one its object offers, before anything runs.
+    for (const auto& request : scenario_.requests) {
+        if (!request.object)
+            continue;
+        const auto& definition = scene_->instance(instances_[*request.object]).definition();
+        const auto behavior = definition.behavior(request.interaction);
+        if (behavior && definition.behaviors()[*behavior].type == BehaviorType::UserSelectable)
+            continue;
+        std::string offered;
+        for (const auto& b : definition.behaviors())
+            if (b.type == BehaviorType::UserSelectable)
+                offered += (offered.empty() ? "" : ", ") + std::string(b.name);
+        sink.error(request.interactionLocation,
+                   "object '" + scenario_.objects[*request.object].name + "' offers no interaction '" +
+                       request.interaction + "'" + (behavior ? " (it is a private or object control behavior)" : "") +
+                       "; it offers: " + (offered.empty() ? "nothing" : offered));
+        ok = false;
+    }
+    issued_.assign(scenario_.requests.size(), none);
+    return ok;
+}
+
+// A request is made at its frame, once the request it waits for has ended.
+void ScenarioPlayer::issueDueRequests()
+{
+    for (std::size_t i = 0; i < scenario_.requests.size(); ++i) {
+        if (issued_[i] != none)
+            continue;
+        const auto& request = scenario_.requests[i];
+        if (request.frame > scene_->frame())
+            continue;
+        if (request.after) {
+            const auto other = issued_[*request.after];
+            if (other == none || !scene_->requestState(other).ended_())
+                continue;
+        }
+        const std::optional<std::uint32_t> user =
+            request.actor ? std::optional(users_[*request.actor]) : std::nullopt;
+        if (request.walk) {
+            issued_[i] = scene_->walk(*user, *request.walk);
+        } else {
+            std::string error;
+            issued_[i] = *scene_->request(instances_[*request.object], request.interaction, user, error);
+        }
+    }
+}
+
+void ScenarioPlayer::play(std::optional<std::int64_t> frames)
+{
+    const auto limit = frames.value_or(scenario_.frames);
+    while (scene_->frame() < limit) {
+        issueDueRequests();
+        scene_->step();
+        const bool allIssued = std::none_of(issued_.begin(), issued_.end(), [](std::uint32_t r) { return r == none; });
+        if (allIssued && scene_->idle())
+            break;
+    }
+}
+
+std::string ScenarioPlayer::finalState() const
+{
+    using Json = nlohmann::ordered_json;
+    Json state;
+    state["frame"] = scene_->frame();
+    Json objects = Json::object();
+    for (std::size_t o = 0; o < scenario_.objects.size(); ++o) {
+        const auto& instance = scene_->instance(instances_[o]);
+        const auto& model = instance.definition().model();
+        Json variables = Json::object();
+        for (std::size_t v = 0; v < model.variables.size(); ++v)
+            variables[model.variables[v].name] = instance.variables[v];
+        Json parts = Json::object();
+        const auto pairs = instance.definition().pairs();
+        for (std::uint32_t p = 0; p < pairs.size(); ++p)
+            if (instance.moved(p))
+                parts[model.parts[pairs[p].part].name][model.actions[pairs[p].action].name] =
+                    rounded(instance.parameter(p), 1e-9);
+        objects[instance.name()] = {{"variables", variables}, {"parts", parts}};
+    }
+    state["objects"] = objects;
+    Json actors = Json::object();
+    for (std::size_t a = 0; a < scenario_.actors.size(); ++a) {
+        const auto& user = scene_->user(users_[a]);
+        const auto p = user.position();
+        Json attached = nullptr;
+        if (const auto& attachment = user.attachment()) {
+            const auto& instance = scene_->instance(attachment->instance);
+            attached = {{"object", instance.name()},
+                        {"part", instance.definition().model().parts[attachment->part].name}};
+        }
+        actors[user.name()] = {{"position", {rounded(p.x(), 1e-3), rounded(p.y(), 1e-3), rounded(p.z(), 1e-3)}},
+                               {"yaw", degrees(user.yaw())},
+                               {"properties", user.properties()},
+                               {"attached_to", attached}};
+    }
+    state["actors"] = actors;
+    Json requests = Json::array();
+    for (std::size_t i = 0; i < scenario_.requests.size(); ++i) {
+        const auto& request = scenario_.requests[i];
+        Json item = {{"index", i},
+                     {"actor", request.actor ? Json(scenario_.actors[*request.actor].name) : Json(nullptr)},
+                     {"object", request.object ? Json(scenario_.objects[*request.object].name) : Json(nullptr)},
+                     {"interaction", request.walk ? Json(nullptr) : Json(request.interaction)}};
+        if (request.walk)
+            item["walk"] = {request.walk->x(), request.walk->y(), request.walk->z()};
+        if (issued_[i] == none) {
+            item["status"] = "running";
+            item["reason"] = "not started: the frames ran out first";
+        } else {
+            const auto& status = scene_->requestState(issued_[i]);
+            item["status"] = toString(status.status);
+            item["reason"] = status.reason;
+        }
+        requests.push_back(item);
+    }
+    state["requests"] = requests;
+    return state.dump(2, ' ', false, nlohmann::json::error_handler_t::replace);
+}
+
+}  // namespace somod::runtime
