@@ -52,3 +52,9 @@ if(SOMOD_SYSTEM_PYTHON)
                    ${PROJECT_SOURCE_DIR}/resources/schema/somod-1.schema.json ${SOMOD_GOLDEN_JSON})
   set_tests_properties(JsonSchema.GoldenFilesFollowTheSchema PROPERTIES LABELS unit)
 endif()
+
+# The runtime's instructions, scheduler, animation and users, one point at a time.
+somod_test(runtime_unit_tests unit
+  runtime/interpreter_test.cpp
+  runtime/motion_test.cpp
+  LIBS somod::runtime)

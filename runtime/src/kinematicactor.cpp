@@ -61,7 +61,7 @@ void KinematicActor::goTo(const Target& target, World&)
     busy_ = true;
     const Vector travel = target.position - position_;
     if (travel.norm() < 1e-6) {
-        activity_ = Activity::TurnToTarget;
+        arrive();
         return;
     }
     // Far off the heading, turn first, so that the path does not swing behind the actor.
@@ -99,7 +99,7 @@ void KinematicActor::walk(double distance)
         yaw_ = yawOf(end_ - start_, yaw_);
         const Vector tangent = hermiteTangent(start_, startTangent_, end_, endTangent_, 1);
         yaw_ = yawOf(tangent, yaw_);
-        activity_ = Activity::TurnToTarget;
+        arrive();
         return;
     }
     const auto upper = std::upper_bound(arc_.begin(), arc_.end(), walked_);
@@ -109,6 +109,17 @@ void KinematicActor::walk(double distance)
     const double u = (static_cast<double>(i - 1) + fraction) / samples;
     position_ = hermite(start_, startTangent_, end_, endTangent_, u);
     yaw_ = yawOf(hermiteTangent(start_, startTangent_, end_, endTangent_, u), yaw_);
+}
+
+// At the target: done, unless the position asks to face a direction the actor does not face yet.
+void KinematicActor::arrive()
+{
+    if (target_.turn && wrapAngle(target_.yaw - yaw_) != 0) {
+        activity_ = Activity::TurnToTarget;
+        return;
+    }
+    activity_ = Activity::Idle;
+    busy_ = false;
 }
 
 void KinematicActor::doGesture(const GestureTask& task, World& world)

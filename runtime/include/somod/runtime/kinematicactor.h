@@ -34,6 +34,7 @@ public:
 private:
     void setPose(const Vector& position, double yaw) override;
     void startWalking();
+    void arrive();
     void walk(double distance);
     Vector restingHand(Hand hand) const;
 
