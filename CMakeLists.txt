@@ -12,6 +12,7 @@ option(SOMOD_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitize
 option(SOMOD_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 option(SOMOD_BENCHMARKS "Build the benchmark programs" ON)
 option(BUILD_TESTING "Build the tests" ON)
+option(SOMOD_BUILD_GUI "Build the Qt programs (the somod modeler)" ON)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(SomodCompilerOptions)
@@ -22,6 +23,9 @@ find_package(nlohmann_json 3.11 REQUIRED)
 add_subdirectory(common)
 add_subdirectory(formats)
 add_subdirectory(runtime)
+if(SOMOD_BUILD_GUI)
+  add_subdirectory(modeler)
+endif()
 
 if(BUILD_TESTING)
   enable_testing()

@@ -8,6 +8,8 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev       # tests and benchmarks
   libeigen3-dev nlohmann-json3-dev                 # libraries of common/ and formats/
   python3 python3-jsonschema                       # checks the JSON files against the schema
+  qt6-base-dev qt6-base-dev-tools                  # the somod modeler (Qt 6 Widgets)
+  xvfb xauth libgl1-mesa-dri qt6-qpa-plugins       # its tests drive the real widgets under Xvfb
 )
 
 missing=()

@@ -1,0 +1,24 @@
+# somod, the Qt 6 Widgets modeler. Its editor code is a library that the GUI tests link.
+find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets)
+
+add_library(somod_editor STATIC
+  editor/descriptioneditor.cpp
+  editor/diagnosticspanel.cpp
+  editor/document.cpp
+  editor/edits.cpp
+  editor/editors/editorfactory.cpp
+  editor/editors/featureeditor.cpp
+  editor/featurelistmodel.cpp
+  editor/mainwindow.cpp
+  editor/recovery.cpp
+  editor/undocommands.cpp
+)
+set_target_properties(somod_editor PROPERTIES AUTOMOC ON)
+target_include_directories(somod_editor PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/editor)
+target_link_libraries(somod_editor PUBLIC somod::formats Qt6::Widgets PRIVATE somod::options)
+
+add_executable(somod app/main.cpp)
+set_target_properties(somod PROPERTIES AUTOMOC ON)
+target_link_libraries(somod PRIVATE somod_editor somod::options)
+install(TARGETS somod)
+install(FILES somod.desktop DESTINATION share/applications)

@@ -1,0 +1,30 @@
+// somod: the smart object modeler.
+#include <QApplication>
+#include <QCommandLineParser>
+
+#include "mainwindow.h"
+
+int main(int argc, char** argv)
+{
+    QApplication app(argc, argv);
+    QApplication::setOrganizationName("somod");
+    QApplication::setApplicationName("somod");
+    QApplication::setApplicationVersion("0.1.0");
+
+    QCommandLineParser parser;
+    parser.setApplicationDescription(QApplication::translate("main", "Models smart objects."));
+    parser.addHelpOption();
+    parser.addVersionOption();
+    QCommandLineOption recoveryFolder("recovery-folder", QApplication::translate("main", "Where unsaved work is kept."),
+                                      "folder");
+    parser.addOption(recoveryFolder);
+    parser.addPositionalArgument("file", QApplication::translate("main", "A smart object to open (.so or .json)."));
+    parser.process(app);
+
+    somod::editor::MainWindow window(parser.value(recoveryFolder));
+    window.show();
+    // Work lost in a crash comes first; then the file asked for.
+    if (!window.recoverUnsavedWork() && !parser.positionalArguments().isEmpty())
+        window.openFile(parser.positionalArguments().front());
+    return app.exec();
+}
