@@ -24,6 +24,7 @@ somod_test(common_tests unit
   common/catalog_test.cpp
   common/nametable_test.cpp
   common/numbers_test.cpp
+  common/references_test.cpp
   common/validator_test.cpp
   LIBS somod::formats)
 
@@ -37,7 +38,18 @@ somod_test(formats_tests unit
   formats/jsonformat_test.cpp
   LIBS somod::formats)
 
+# The runtime's scenario suite (tests/scenarios) and `sotool play` run as a user runs it.
+somod_test(runtime_tests unit
+  runtime/scenario_test.cpp
+  runtime/play_test.cpp
+  LIBS somod::runtime nlohmann_json::nlohmann_json)
+target_compile_definitions(runtime_tests PRIVATE SOTOOL_PATH="$<TARGET_FILE:sotool>")
+add_dependencies(runtime_tests sotool)
+
 add_subdirectory(sotool)
+if(SOMOD_BUILD_GUI)
+  add_subdirectory(gui)
+endif()
 
 if(SOMOD_BENCHMARKS)
   add_subdirectory(bench)

@@ -52,7 +52,9 @@ int play(const Arguments& args)
     DiagnosticSink sink(file);
     auto scenario = runtime::readScenario(file, sink);
     if (!scenario) {
-        print(std::cerr, sink.take());
+        auto diagnostics = sink.take();
+        sortByLocation(diagnostics);
+        print(std::cerr, diagnostics);
         return failure;
     }
     std::ofstream traceFile;

@@ -305,13 +305,19 @@ bool Scene::execute(Thread& thread, const CompiledInstruction& ins)
         variable(thread, ins.args[0], false) = definition.operand(ins.args[1]).value;
         return done();
     case Op::CheckVar: {
-        const bool equal = valuesEqual(variable(thread, ins.args[0], indexed), variable(thread, ins.args[1], indexed));
+        const double a = variable(thread, ins.args[0], indexed);
+        const double b = variable(thread, ins.args[1], indexed);
         if (spec.indexed)
             thread.indexPending = false;
-        if (equal)
+        if (valuesEqual(a, b)) {
             ++thread.stack.back().pc;
-        else
-            returnFromBehavior(thread, true);
+            return true;
+        }
+        if (thread.stack.size() == 1 && !thread.stack.back().tail)
+            thread.reason = "CheckVar " + std::string(text(0)) + " " + std::string(text(1)) + " failed (" +
+                            std::string(text(0)) + " is " + formatShortestNumber(a) + ", " + std::string(text(1)) +
+                            " is " + formatShortestNumber(b) + ")";
+        returnFromBehavior(thread, true);
         return true;
     }
     case Op::AddVar: {

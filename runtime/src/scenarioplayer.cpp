@@ -11,10 +11,12 @@ namespace {
 
 constexpr double degreesPerRadian = 180.0 / 3.14159265358979323846;
 
-// Rounded for a stable, readable final state: micrometres, millionths of a degree.
-double rounded(double value, double unit)
+// Rounded for a stable, readable final state (to `decimals` places: micrometres, millionths
+// of a degree); dividing by a power of ten gives the double nearest the decimal.
+double rounded(double value, int decimals)
 {
-    const double r = std::round(value / unit) * unit;
+    const double scale = std::pow(10.0, decimals);
+    const double r = std::round(value * scale) / scale;
     return r == 0 ? 0.0 : r;
 }
 
@@ -25,7 +27,7 @@ double degrees(double yaw)
         d += 360;
     if (d > 180)
         d -= 360;
-    return rounded(d, 1e-6);
+    return rounded(d, 6);
 }
 
 }  // namespace
@@ -154,7 +156,7 @@ std::string ScenarioPlayer::finalState() const
         for (std::uint32_t p = 0; p < pairs.size(); ++p)
             if (instance.moved(p))
                 parts[model.parts[pairs[p].part].name][model.actions[pairs[p].action].name] =
-                    rounded(instance.parameter(p), 1e-9);
+                    rounded(instance.parameter(p), 9);
         objects[instance.name()] = {{"variables", variables}, {"parts", parts}};
     }
     state["objects"] = objects;
@@ -168,7 +170,7 @@ std::string ScenarioPlayer::finalState() const
             attached = {{"object", instance.name()},
                         {"part", instance.definition().model().parts[attachment->part].name}};
         }
-        actors[user.name()] = {{"position", {rounded(p.x(), 1e-3), rounded(p.y(), 1e-3), rounded(p.z(), 1e-3)}},
+        actors[user.name()] = {{"position", {rounded(p.x(), 3), rounded(p.y(), 3), rounded(p.z(), 3)}},
                                {"yaw", degrees(user.yaw())},
                                {"properties", user.properties()},
                                {"attached_to", attached}};

@@ -228,8 +228,9 @@ std::optional<Scenario> ScenarioReader::read(const std::filesystem::path& file)
                 if (integer(after, other, "\"after\"", 0)) {
                     if (static_cast<std::size_t>(other) >= index)
                         error(after, "\"after\" names request " + std::to_string(other) +
-                                         "; a request can only wait for an earlier one (0 to " +
-                                         std::to_string(index) + " excluded)");
+                                         (index == 0 ? "; the first request cannot wait for another"
+                                                     : "; a request can only wait for an earlier one (0 to " +
+                                                           std::to_string(index - 1) + ")"));
                     else
                         request.after = static_cast<std::size_t>(other);
                 }
@@ -267,6 +268,11 @@ std::optional<Scenario> readScenario(const std::filesystem::path& file, Diagnost
     std::string error;
     if (!readFile(file, bytes, error)) {
         sink.error({}, error);
+        return std::nullopt;
+    }
+    if (bytes.find_first_not_of(" \t\r\n") == std::string::npos) {
+        sink.error({1, 1}, "the file is empty; a scenario is a JSON object with \"objects\", \"actors\" and "
+                           "\"requests\"");
         return std::nullopt;
     }
     Document document;

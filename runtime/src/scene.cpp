@@ -122,21 +122,12 @@ void Scene::startRequests()
         const auto& definition = instance.definition();
         const auto& behavior = definition.model().behaviors[state.behavior];
         if (!availability(definition.names(), behavior, instance.variables).available) {
-            state.status = RequestStatus::Unavailable;
-            state.ended = frame_;
-            if (user != none)
-                userRequest_[user] = none;
-            if (options_.trace) {
-                TraceRecord record;
-                record.frame = frame_;
-                record.object = instance.name();
-                record.actor = user != none ? &users_[user]->name() : nullptr;
-                record.behavior = definition.behaviors()[state.behavior].name;
-                record.event = "request_end";
-                record.interaction = record.behavior;
-                record.status = "unavailable";
-                options_.trace->write(record);
-            }
+            // It never runs, but it is traced like the others, with the thread it would have had.
+            startThread(state.instance, state.behavior, user, id);
+            auto& thread = threads_.back();
+            thread.finished = true;
+            thread.outcome = RequestStatus::Unavailable;
+            thread.stack.clear();
             continue;
         }
         startThread(state.instance, state.behavior, user, id);
@@ -220,8 +211,6 @@ void Scene::endThread(Thread& thread)
     auto& instance = instances_[thread.instance];
     if (thread.slot != none)
         --instance.slotUsers[thread.slot];
-    if (thread.wait == Wait::Command)
-        instance.releaseCommand(thread.waitA);
     if (thread.request == none) {
         restarts_.push_back({thread.instance, thread.root, frame_ + 1});
         return;
