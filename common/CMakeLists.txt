@@ -6,6 +6,7 @@ add_library(somod_common
   src/names.cpp
   src/nametable.cpp
   src/numbers.cpp
+  src/references.cpp
   src/smartobject.cpp
   src/utf8.cpp
   src/validation/callgraph.cpp
