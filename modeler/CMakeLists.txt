@@ -6,8 +6,23 @@ add_library(somod_editor STATIC
   editor/diagnosticspanel.cpp
   editor/document.cpp
   editor/edits.cpp
+  editor/editors/behavioreditor.cpp
+  editor/editors/behavioreditoredits.cpp
+  editor/editors/actioneditor.cpp
+  editor/editors/commandeditor.cpp
   editor/editors/editorfactory.cpp
+  editor/editors/editorwidgets.cpp
   editor/editors/featureeditor.cpp
+  editor/editors/gestureeditor.cpp
+  editor/editors/matrixeditor.cpp
+  editor/editors/parteditor.cpp
+  editor/editors/positioneditor.cpp
+  editor/editors/statemachineeditor.cpp
+  editor/editors/variableeditor.cpp
+  editor/editors/helppane.cpp
+  editor/editors/instructionform.cpp
+  editor/editors/planedits.cpp
+  editor/editors/planmodel.cpp
   editor/featurelistmodel.cpp
   editor/mainwindow.cpp
   editor/recovery.cpp
@@ -15,7 +30,7 @@ add_library(somod_editor STATIC
 )
 set_target_properties(somod_editor PROPERTIES AUTOMOC ON)
 target_include_directories(somod_editor PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/editor)
-target_link_libraries(somod_editor PUBLIC somod::formats Qt6::Widgets PRIVATE somod::options)
+target_link_libraries(somod_editor PUBLIC somod::formats Qt6::Widgets PRIVATE Eigen3::Eigen somod::options)
 
 add_executable(somod app/main.cpp)
 set_target_properties(somod PROPERTIES AUTOMOC ON)

@@ -1,6 +1,7 @@
 // somod: the smart object modeler.
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QTimer>
 
 #include "mainwindow.h"
 
@@ -18,13 +19,26 @@ int main(int argc, char** argv)
     QCommandLineOption recoveryFolder("recovery-folder", QApplication::translate("main", "Where unsaved work is kept."),
                                       "folder");
     parser.addOption(recoveryFolder);
+    QCommandLineOption screenshot("screenshot",
+                                  QApplication::translate("main", "Save a picture of the window to <file> and quit."),
+                                  "file");
+    parser.addOption(screenshot);
     parser.addPositionalArgument("file", QApplication::translate("main", "A smart object to open (.so or .json)."));
     parser.process(app);
 
     somod::editor::MainWindow window(parser.value(recoveryFolder));
     window.show();
     // Work lost in a crash comes first; then the file asked for.
-    if (!window.recoverUnsavedWork() && !parser.positionalArguments().isEmpty())
-        window.openFile(parser.positionalArguments().front());
+    if (!parser.isSet(screenshot) && window.recoverUnsavedWork()) {
+    } else if (!parser.positionalArguments().isEmpty() && !window.openFile(parser.positionalArguments().front())) {
+        return 1;
+    }
+    if (parser.isSet(screenshot)) {
+        // Once the window is laid out and painted.
+        QTimer::singleShot(300, &window, [&] {
+            const bool saved = window.grab().save(parser.value(screenshot));
+            QApplication::exit(saved ? 0 : 1);
+        });
+    }
     return app.exec();
 }

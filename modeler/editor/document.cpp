@@ -3,6 +3,9 @@
 #include <QFileInfo>
 #include <QSaveFile>
 #include <QTimer>
+#include <regex>
+
+#include "diagnosticspanel.h"
 
 #include "somod/common/validator.h"
 #include "somod/formats/fileio.h"
@@ -62,6 +65,23 @@ void stampFeatures(SmartObject& object, Stamper& stamper)
     }
 }
 
+// Messages that cite another place ("the first is on line 12") cite a stamp: name the
+// element instead.
+std::string unstamp(const std::string& message, const std::vector<FeatureAddress>& table, const SmartObject& object)
+{
+    static const std::regex line(R"(\bline (\d+))");
+    std::string out;
+    auto begin = message.cbegin();
+    for (std::sregex_iterator it(message.begin(), message.end(), line), end; it != end; ++it) {
+        const auto stamp = std::stoul((*it)[1].str());
+        out.append(begin, (*it)[0].first);
+        out += stamp >= 1 && stamp <= table.size() ? describe(object, table[stamp - 1]).toStdString() : it->str();
+        begin = (*it)[0].second;
+    }
+    out.append(begin, message.cend());
+    return out;
+}
+
 }  // namespace
 
 Document::Document(SmartObject object, QString fileName, QObject* parent)
@@ -110,7 +130,8 @@ void Document::revalidate()
     diagnostics_ = validate(stamped, QFileInfo(fileName_).fileName().toStdString(), options);
     const auto table = stamper.take();
     addresses_.clear();
-    for (const auto& diagnostic : diagnostics_) {
+    for (auto& diagnostic : diagnostics_) {
+        diagnostic.message = unstamp(diagnostic.message, table, object_);
         const auto line = diagnostic.location.line;
         FeatureAddress address = line >= 1 && line <= table.size() ? table[line - 1] : FeatureAddress{true};
         if (address.instruction >= 0 && diagnostic.location.column >= argumentColumns)

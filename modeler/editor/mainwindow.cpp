@@ -16,6 +16,7 @@
 #include <QSettings>
 #include <QSplitter>
 #include <QStackedWidget>
+#include <QStyle>
 #include <QToolBar>
 #include <QToolButton>
 #include <QUndoView>
@@ -71,6 +72,7 @@ MainWindow::MainWindow(const QString& recoveryFolder, QWidget* parent)
     kinds_->addItem(tr("Description"));
     for (const auto kind : allFeatureKinds)
         kinds_->addItem(kindName(kind, true));
+    kinds_->setMinimumWidth(kinds_->sizeHintForColumn(0) + 2 * kinds_->frameWidth() + 16);
 
     lists_ = new QStackedWidget;
     editors_ = new QStackedWidget;
@@ -115,7 +117,11 @@ MainWindow::MainWindow(const QString& recoveryFolder, QWidget* parent)
     updateRecentMenu();
 }
 
-MainWindow::~MainWindow() = default;
+// The editors listen to the document: they go first.
+MainWindow::~MainWindow()
+{
+    delete takeCentralWidget();
+}
 
 void MainWindow::createActions()
 {
@@ -235,14 +241,20 @@ void MainWindow::setDocument(std::unique_ptr<Document> document)
         const auto k = static_cast<std::size_t>(kind);
         auto* view = new QListView;
         view->setObjectName(QString("list_%1").arg(static_cast<int>(kind)));
+        // The editor before the model: it then follows an insertion or removal (Document::changed)
+        // before the list selects the new row and sets the editor to it.
+        featureEditors_[k] = createFeatureEditor(kind, doc, nullptr);
         models_[k] = new FeatureListModel(doc, kind, view);
         view->setModel(models_[k]);
         view->setDragDropMode(QAbstractItemView::InternalMove);
         view->setDefaultDropAction(Qt::MoveAction);
         view->setEditTriggers(QAbstractItemView::NoEditTriggers);
+        // The list shortcuts (Delete, F2, Alt+Up...) act when the list has the focus.
+        view->addActions({addFeature_, duplicateFeature_, renameFeature_, deleteFeature_, moveUp_, moveDown_});
+        const int icon = view->style()->pixelMetric(QStyle::PM_SmallIconSize);
+        view->setIconSize({icon, icon});
         listViews_[k] = view;
         lists_->addWidget(view);
-        featureEditors_[k] = createFeatureEditor(kind, doc, nullptr);
         editors_->addWidget(featureEditors_[k]);
         connect(view->selectionModel(), &QItemSelectionModel::currentChanged, this,
                 [this, kind](const QModelIndex& current) {

@@ -2,8 +2,15 @@
 #include <QVBoxLayout>
 
 #include "../edits.h"
+#include "actioneditor.h"
 #include "behavioreditor.h"
+#include "commandeditor.h"
 #include "featureeditor.h"
+#include "gestureeditor.h"
+#include "parteditor.h"
+#include "positioneditor.h"
+#include "statemachineeditor.h"
+#include "variableeditor.h"
 
 namespace somod::editor {
 namespace {
@@ -31,16 +38,18 @@ private:
 
 }  // namespace
 
-// Until the behavior editor exists.
-FeatureEditor* createBehaviorEditor(Document* document, QWidget* parent)
-{
-    return new PlaceholderEditor(document, FeatureKind::Behavior, parent);
-}
-
 FeatureEditor* createFeatureEditor(FeatureKind kind, Document* document, QWidget* parent)
 {
-    if (kind == FeatureKind::Behavior)
-        return createBehaviorEditor(document, parent);
+    switch (kind) {
+    case FeatureKind::Part: return new PartEditor(document, parent);
+    case FeatureKind::Action: return new ActionEditor(document, parent);
+    case FeatureKind::Command: return new CommandEditor(document, parent);
+    case FeatureKind::Position: return new PositionEditor(document, parent);
+    case FeatureKind::Gesture: return new GestureEditor(document, parent);
+    case FeatureKind::Variable: return new VariableEditor(document, parent);
+    case FeatureKind::Behavior: return createBehaviorEditor(document, parent);
+    case FeatureKind::StateMachine: return new StateMachineEditor(document, parent);
+    }
     return new PlaceholderEditor(document, kind, parent);
 }
 

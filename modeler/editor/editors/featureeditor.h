@@ -13,6 +13,7 @@ class FeatureEditor : public QWidget {
     Q_OBJECT
 public:
     FeatureEditor(Document* document, FeatureKind kind, QWidget* parent = nullptr);
+    ~FeatureEditor() override;
 
     FeatureKind kind() const { return kind_; }
     int index() const { return index_; }
@@ -29,6 +30,7 @@ protected:
     bool refreshing() const { return refreshing_; }
 
 private:
+    void documentAboutToChange(const ChangeEvent& event);
     void documentChanged(const ChangeEvent& event);
 
     Document* document_;
