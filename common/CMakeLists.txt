@@ -14,6 +14,13 @@ add_library(somod_common
   src/validation/planchecks.cpp
   src/validation/unused.cpp
   src/validation/validator.cpp
+  src/mesh/baselines.cpp
+  src/mesh/indexedfaceset.cpp
+  src/mesh/meshdiagnostics.cpp
+  src/mesh/meshstats.cpp
+  src/mesh/primitives.cpp
+  src/mesh/startopology.cpp
+  src/mesh/starvertex.cpp
 )
 add_library(somod::common ALIAS somod_common)
 target_include_directories(somod_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -7,6 +7,8 @@ packages=(
   clang libclang-rt-14-dev                         # libFuzzer and the sanitizer runtimes
   libgtest-dev libgmock-dev libbenchmark-dev       # tests and benchmarks
   libeigen3-dev nlohmann-json3-dev                 # libraries of common/ and formats/
+  libassimp-dev                                    # geometry files (sotool mesh-stats)
+  libopenmesh-dev                                  # the peer of bench_starvertex
   python3 python3-jsonschema                       # checks the JSON files against the schema
   qt6-base-dev qt6-base-dev-tools                  # the somod modeler (Qt 6 Widgets)
   xvfb xauth libgl1-mesa-dri qt6-qpa-plugins       # its tests drive the real widgets under Xvfb

@@ -70,3 +70,16 @@ somod_test(runtime_unit_tests unit
   runtime/interpreter_test.cpp
   runtime/motion_test.cpp
   LIBS somod::runtime)
+
+# The star-vertex mesh of thesis chapter 3: table 3.1, the travel operators, building and its diagnostics.
+somod_test(mesh_tests unit
+  mesh/builder_test.cpp
+  mesh/faces_test.cpp
+  mesh/layouts_test.cpp
+  mesh/table31_test.cpp
+  mesh/travel_test.cpp
+  LIBS somod::common)
+# sotool mesh-stats on files the test writes; apart, so that the library's tests need no runtime.
+somod_test(mesh_command_tests unit mesh/meshstats_command_test.cpp LIBS somod::formats nlohmann_json::nlohmann_json)
+target_compile_definitions(mesh_command_tests PRIVATE SOTOOL_PATH="$<TARGET_FILE:sotool>")
+add_dependencies(mesh_command_tests sotool)

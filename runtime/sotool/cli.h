@@ -22,6 +22,7 @@ int convert(const Arguments& args);
 int info(const Arguments& args);
 int interactions(const Arguments& args);
 int play(const Arguments& args);
+int meshStats(const Arguments& args);
 
 void print(std::ostream& out, const std::vector<Diagnostic>& diagnostics, bool warnings = true);
 // "sotool: MESSAGE" on standard error, for mistakes in the call itself; returns `unusable`.

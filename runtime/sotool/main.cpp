@@ -18,6 +18,8 @@ constexpr std::string_view help = R"(sotool: check, convert and inspect smart ob
       the user-selectable behaviors available in the given state
   sotool play SCENARIO.json [--trace FILE.jsonl] [--frames N] [--actor kinematic] [--trust]
       play a scenario and print its final state as JSON
+  sotool mesh-stats FILE [--json]
+      a mesh file read with Assimp: counts, mean degree, bytes per triangle of each structure
 
 Diagnostics are one a line: FILE:LINE:COLUMN: error|warning: MESSAGE.
 Exit codes: 0 success, 1 errors in a file, 2 unusable call.
@@ -50,5 +52,7 @@ int main(int argc, char** argv)
         return interactions(args);
     if (command == "play")
         return play(args);
+    if (command == "mesh-stats")
+        return meshStats(args);
     return usageError("unknown command '" + std::string(command) + "'");
 }

@@ -9,3 +9,9 @@ target_link_libraries(somod_bench_support PUBLIC somod::formats benchmark::bench
 
 add_executable(bench_formats bench_formats.cpp)
 target_link_libraries(bench_formats PRIVATE somod_bench_support nlohmann_json::nlohmann_json somod::options)
+
+# The star-vertex mesh against OpenMesh (Debian's libopenmesh-dev, which installs a CMake config
+# with the OpenMeshCore target; its headers are system headers, so they add no warnings).
+find_package(OpenMesh REQUIRED CONFIG)
+add_executable(bench_starvertex bench_starvertex.cpp openmeshpeer.cpp)
+target_link_libraries(bench_starvertex PRIVATE somod_bench_support OpenMeshCore somod::options)

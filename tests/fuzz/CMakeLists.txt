@@ -5,3 +5,8 @@ foreach(target fuzz_legacy_reader fuzz_json_reader)
   target_link_libraries(${target} PRIVATE somod::formats somod::options)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)
 endforeach()
+
+# The star-vertex builder (common/mesh) on any face list: built meshes keep the operator identities.
+add_executable(fuzz_mesh_builder fuzz_mesh_builder.cpp)
+target_link_libraries(fuzz_mesh_builder PRIVATE somod::common somod::options)
+target_link_options(fuzz_mesh_builder PRIVATE -fsanitize=fuzzer)

@@ -8,9 +8,8 @@
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
-#include <sys/wait.h>
 
-#include "testpaths.h"
+#include "runsotool.h"
 
 namespace somod {
 namespace {
@@ -19,26 +18,8 @@ using Json = nlohmann::json;
 
 std::filesystem::path scenarioFolder() { return test::sourceDir() / "tests" / "scenarios"; }
 
-struct Outcome {
-    int exit = -1;
-    std::string out;
-    std::string err;
-};
-
-// Runs sotool in `folder`, so that file names in diagnostics are short.
-Outcome runSotool(const std::filesystem::path& folder, const std::string& arguments)
-{
-    const auto out = folder / "stdout.txt";
-    const auto err = folder / "stderr.txt";
-    const std::string command = "cd '" + folder.string() + "' && '" SOTOOL_PATH "' " + arguments + " >'" +
-                                out.string() + "' 2>'" + err.string() + "'";
-    const int status = std::system(command.c_str());
-    Outcome result;
-    result.exit = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    result.out = test::readText(out);
-    result.err = test::readText(err);
-    return result;
-}
+using test::Outcome;
+using test::runSotool;
 
 class Play : public test::TestFolder {
 protected:

@@ -3,19 +3,14 @@
 
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <sys/wait.h>
 #include <unistd.h>
 
-#include "testpaths.h"
+#include "runsotool.h"
 
 namespace somod {
 namespace {
 
-struct Outcome {
-    int exit = -1;
-    std::string out;
-    std::string err;
-};
+using test::Outcome;
 
 class Sotool : public test::TestFolder {
 protected:
@@ -26,20 +21,7 @@ protected:
             std::filesystem::copy_file(test::templatePath(name), folder / (name + ".so"));
     }
 
-    // Runs sotool in the test's folder, so that file names in diagnostics are short.
-    Outcome run(const std::string& arguments) const
-    {
-        const auto out = folder / "stdout.txt";
-        const auto err = folder / "stderr.txt";
-        const std::string command = "cd '" + folder.string() + "' && '" SOTOOL_PATH "' " + arguments + " >'" +
-                                    out.string() + "' 2>'" + err.string() + "'";
-        const int status = std::system(command.c_str());
-        Outcome result;
-        result.exit = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-        result.out = test::readText(out);
-        result.err = test::readText(err);
-        return result;
-    }
+    Outcome run(const std::string& arguments) const { return test::runSotool(folder, arguments); }
 
     void write(const std::string& name, const std::string& text) const { std::ofstream(folder / name) << text; }
 };
