@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "somod/common/availability.h"
 #include "somod/common/numbers.h"
 #include "somod/common/validator.h"
 
@@ -39,12 +40,79 @@ std::shared_ptr<const Definition> Definition::compile(SmartObject object, const 
     definition->compileParts();
     definition->compileCommands();
     definition->compilePlans();
+    definition->compileAvailability();
     return definition;
 }
 
 std::optional<std::uint32_t> Definition::behavior(std::string_view name) const
 {
     return names_.find(FeatureKind::Behavior, name);
+}
+
+// What somod::availability() decides, taken apart once (the model does not change): the
+// type, then the first CheckVar of the plan; only a UseIndex before it makes the variables
+// depend on the values, and then availability() is asked each time.
+void Definition::compileAvailability()
+{
+    const auto& catalog = Catalog::instance();
+    const auto checkVar = catalog.spec(Op::CheckVar).name;
+    for (const auto& behavior : model_.behaviors) {
+        Decision decision;
+        decision.kind = Decision::Kind::Always;
+        if (behaviorType(behavior) != BehaviorType::UserSelectable) {
+            decision.kind = Decision::Kind::Never;
+        } else {
+            for (std::size_t i = 0; i < behavior.plan.size(); ++i) {
+                const auto& instruction = behavior.plan[i];
+                if (instruction.name != checkVar)
+                    continue;
+                if (instruction.args.size() != 2) {
+                    decision.kind = Decision::Kind::Never;
+                    break;
+                }
+                bool indexed = false;
+                for (std::size_t j = i; j-- > 0;) {
+                    const InstructionSpec* spec = catalog.find(behavior.plan[j].name);
+                    if (!spec)
+                        continue;
+                    if (spec->op == Op::UseIndex) {
+                        indexed = behavior.plan[j].args.size() == 1;
+                        break;
+                    }
+                    if (spec->indexed)
+                        break;
+                }
+                if (indexed) {
+                    decision.kind = Decision::Kind::Ask;
+                    break;
+                }
+                // With no index a name stands for itself (NameTable::indexed).
+                const auto a = names_.find(FeatureKind::Variable, instruction.args[0].text);
+                const auto b = names_.find(FeatureKind::Variable, instruction.args[1].text);
+                if (!a || !b) {
+                    decision.kind = Decision::Kind::Never;
+                    break;
+                }
+                decision = {Decision::Kind::Equal, *a, *b};
+                break;
+            }
+        }
+        decisions_.push_back(decision);
+    }
+}
+
+bool Definition::available(std::uint32_t behavior, std::span<const double> values) const
+{
+    const auto& decision = decisions_[behavior];
+    switch (decision.kind) {
+    case Decision::Kind::Never: return false;
+    case Decision::Kind::Always: return true;
+    case Decision::Kind::Equal:
+        return decision.a < values.size() && decision.b < values.size() &&
+               valuesEqual(values[decision.a], values[decision.b]);
+    case Decision::Kind::Ask: break;
+    }
+    return availability(names_, model_.behaviors[behavior], values).available;
 }
 
 std::span<const std::pair<std::uint32_t, std::uint32_t>> Definition::variants(const Operand& operand) const
@@ -78,6 +146,12 @@ void Definition::compileParts()
         }
     }
     partPairs_.assign(parts.size(), {});
+    for (const auto& part : parts) {
+        rest_.push_back(toAffine(part.matrix));
+        restInverse_.push_back(rest_.back().inverse());
+    }
+    for (const auto& action : model_.actions)
+        motions_.emplace_back(action);
 }
 
 void Definition::compileCommands()

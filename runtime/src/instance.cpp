@@ -10,24 +10,34 @@ Instance::Instance(std::string name, std::shared_ptr<const Definition> definitio
       frame_(placement(position, yaw))
 {
     const auto& model = definition_->model();
+    // What a frame uses, allocated together (next to each other on the heap), the rest after.
+    const auto pairs = definition_->pairs().size();
+    pairs_.assign(pairs, {});
+    moving_.reserve(pairs);  // a pair moves at most once at a time
+    variables.reserve(model.variables.size());
     for (const auto& variable : model.variables)
         variables.push_back(variable.value);
+    slotUsers.assign(model.positions.size(), 0);
+    commands_.reserve(pairs);
     positions = model.positions;
-    slotUsers.assign(positions.size(), 0);
-    const auto pairs = definition_->pairs().size();
-    parameters_.assign(pairs, 0);
-    moved_.assign(pairs, 0);
-    drivers_.assign(pairs, {});
-    for (const auto& action : model.actions)
-        motions_.emplace_back(action);
-    for (const auto& part : model.parts) {
-        rest_.push_back(toAffine(part.matrix));
-        restInverse_.push_back(rest_.back().inverse());
-    }
     partFrames_.assign(model.parts.size(), frame_);
+    displacements_.assign(model.parts.size(), Affine::Identity());
+    stamps_.assign(model.parts.size(), 0);
 }
 
 std::uint32_t Instance::startCommand(std::uint32_t group, std::uint32_t owner)
+{
+    return start(group, owner, none, nullptr);
+}
+
+std::uint32_t Instance::startCommand(std::uint32_t group, std::uint32_t owner, std::uint32_t tag,
+                                     std::vector<std::uint32_t>& takenOver)
+{
+    return start(group, owner, tag, &takenOver);
+}
+
+std::uint32_t Instance::start(std::uint32_t group, std::uint32_t owner, std::uint32_t tag,
+                              std::vector<std::uint32_t>* takenOver)
 {
     std::uint32_t handle = 0;
     if (!freeCommands_.empty()) {
@@ -38,17 +48,19 @@ std::uint32_t Instance::startCommand(std::uint32_t group, std::uint32_t owner)
         commands_.emplace_back();
     }
     auto& command = commands_[handle];
-    command = {group, owner, 0, true};
+    command = {group, owner, 0, tag, true};
     for (const auto& line : definition_->command(group)) {
-        auto& driver = drivers_[line.pair];
-        if (driver.command != none)
-            finishLine(line.pair, nullptr);  // taken over: that command's line ends here
-        parameters_[line.pair] = line.ini;
-        moved_[line.pair] = 1;
-        framesDirty_ = true;
+        auto& state = pairs_[line.pair];
+        if (state.command != none)
+            finishLine(line.pair, takenOver);  // taken over: that command's line ends here
+        state.parameter = line.ini;
+        state.moved = 1;
+        ++generation_;
         if (line.ini == line.end)
             continue;
-        driver = {handle, line.end, std::copysign(line.inc, line.end - line.ini)};
+        state.command = handle;
+        state.end = line.end;
+        state.step = std::copysign(line.inc, line.end - line.ini);
         moving_.push_back(line.pair);
         ++command.pending;
     }
@@ -63,11 +75,11 @@ void Instance::releaseCommand(std::uint32_t handle)
 
 void Instance::finishLine(std::uint32_t pair, std::vector<std::uint32_t>* ended)
 {
-    auto& driver = drivers_[pair];
-    auto& command = commands_[driver.command];
+    auto& state = pairs_[pair];
+    auto& command = commands_[state.command];
     if (--command.pending == 0 && ended)
-        ended->push_back(driver.command);
-    driver.command = none;
+        ended->push_back(state.command);
+    state.command = none;
     moving_.erase(std::find(moving_.begin(), moving_.end(), pair));
 }
 
@@ -75,53 +87,58 @@ void Instance::advance(std::vector<std::uint32_t>& ended)
 {
     if (moving_.empty())
         return;
-    framesDirty_ = true;
-    // Copy: finishing a line changes the list.
-    const auto moving = moving_;
-    for (const auto pair : moving) {
-        auto& driver = drivers_[pair];
-        auto& parameter = parameters_[pair];
-        parameter += driver.step;
-        if ((driver.step > 0 && parameter >= driver.end) || (driver.step < 0 && parameter <= driver.end)) {
-            parameter = driver.end;
-            finishLine(pair, &ended);
+    ++generation_;
+    // A pair is in the list once; the lines that end leave it, the others keep their order.
+    std::size_t kept = 0;
+    for (const auto pair : moving_) {
+        auto& state = pairs_[pair];
+        state.parameter += state.step;
+        if ((state.step > 0 && state.parameter >= state.end) || (state.step < 0 && state.parameter <= state.end)) {
+            state.parameter = state.end;
+            auto& command = commands_[state.command];
+            if (--command.pending == 0)
+                ended.push_back(state.command);
+            state.command = none;
+            continue;
         }
+        moving_[kept++] = pair;
     }
+    moving_.resize(kept);
 }
 
 bool Instance::partMoving(std::uint32_t part) const
 {
     for (const auto pair : definition_->pairsOfPart(part))
-        if (drivers_[pair].command != none)
+        if (pairs_[pair].command != none)
             return true;
     return false;
 }
 
 const Affine& Instance::partFrame(std::uint32_t part) const
 {
-    if (framesDirty_)
-        updateFrames();
+    if (stamps_[part] != generation_)
+        displacement(part);
     return partFrames_[part];
 }
 
 // A part's displacement in object coordinates is its actions taken in its own frame
 // (before its positioning matrix) and carried by its parent's displacement:
-// D(part) = D(parent) * M * A_k(t_k) ... A_1(t_1) * M^-1.
-void Instance::updateFrames() const
+// D(part) = D(parent) * M * A_k(t_k) ... A_1(t_1) * M^-1. Computed for the part asked for
+// and its ancestors only, each once a generation (the parents are acyclic).
+const Affine& Instance::displacement(std::uint32_t part) const
 {
-    const auto& parents = definition_->parents();
+    if (stamps_[part] == generation_)
+        return displacements_[part];
     const auto& pairs = definition_->pairs();
-    std::vector<Affine> displacement(partFrames_.size(), Affine::Identity());
-    for (const auto part : definition_->partOrder()) {
-        Affine motion = Affine::Identity();
-        for (const auto pair : definition_->pairsOfPart(part))
-            motion = motions_[pairs[pair].action].at(parameters_[pair]) * motion;
-        Affine own = rest_[part] * motion * restInverse_[part];
-        const auto parent = parents[part];
-        displacement[part] = parent >= 0 ? displacement[static_cast<std::size_t>(parent)] * own : own;
-        partFrames_[part] = frame_ * displacement[part];
-    }
-    framesDirty_ = false;
+    Affine motion = Affine::Identity();
+    for (const auto pair : definition_->pairsOfPart(part))
+        motion = definition_->motion(pairs[pair].action).at(pairs_[pair].parameter) * motion;
+    Affine own = definition_->rest(part) * motion * definition_->restInverse(part);
+    const auto parent = definition_->parents()[part];
+    displacements_[part] = parent >= 0 ? displacement(static_cast<std::uint32_t>(parent)) * own : own;
+    partFrames_[part] = frame_ * displacements_[part];
+    stamps_[part] = generation_;
+    return displacements_[part];
 }
 
 }  // namespace somod::runtime

@@ -8,6 +8,16 @@
 #include "somod/runtime/scene.h"
 
 namespace somod::runtime {
+namespace {
+
+// The catalog, looked up once (Catalog::instance() is out of line).
+const Catalog& catalog()
+{
+    static const Catalog& instance = Catalog::instance();
+    return instance;
+}
+
+}  // namespace
 
 std::uint32_t Scene::resolve(Thread& thread, std::uint32_t operandIndex, bool indexed)
 {
@@ -47,7 +57,7 @@ void Scene::trace(const Thread& thread, const CompiledInstruction& instruction)
 {
     const auto& instance = instances_[thread.instance];
     const auto& definition = instance.definition();
-    const auto& spec = Catalog::instance().spec(instruction.op);
+    const auto& spec = catalog().spec(instruction.op);
     TraceRecord record;
     record.frame = frame_;
     record.thread = thread.id;
@@ -126,10 +136,12 @@ bool Scene::waitOver(Thread& thread)
 // Whether every user interacting with the instance now has the property.
 bool Scene::allUsersHave(std::uint32_t instance, std::string_view property) const
 {
-    for (const auto& other : threads_)
+    for (const auto& active : active_) {
+        const Thread& other = threads_[active.place];
         if (other.instance == instance && other.user != none && !other.finished &&
             users_[other.user]->countProperty(property) == 0)
             return false;
+    }
     return true;
 }
 
@@ -144,16 +156,16 @@ void Scene::run(Thread& thread)
         ++thread.stack.back().pc;  // the long instruction is done
     }
     std::size_t budget = options_.localInstructionBudget;
+    const auto behaviors = instances_[thread.instance].definition().behaviors();
     while (!thread.finished) {
         auto& frame = thread.stack.back();
-        const auto& plan = instances_[thread.instance].definition().behaviors()[frame.behavior].plan;
+        const auto& plan = behaviors[frame.behavior].plan;
         if (frame.pc >= plan.size()) {
             returnFromBehavior(thread, false);
             continue;
         }
         if (budget-- == 0) {
-            fail(thread, "behavior '" +
-                             std::string(instances_[thread.instance].definition().behaviors()[frame.behavior].name) +
+            fail(thread, "behavior '" + std::string(behaviors[frame.behavior].name) +
                              "' ran " + std::to_string(options_.localInstructionBudget) +
                              " instructions in one frame without a long one; it was stopped (an endless DoBh "
                              "recursion?)");
@@ -173,7 +185,7 @@ bool Scene::execute(Thread& thread, const CompiledInstruction& ins)
 {
     auto& instance = instances_[thread.instance];
     const auto& definition = instance.definition();
-    const auto& spec = Catalog::instance().spec(ins.op);
+    const auto& spec = catalog().spec(ins.op);
     // UseIndex applies to the next indexed instruction, and only to it.
     const bool indexed = spec.indexed && thread.indexPending;
     const auto done = [&] {
@@ -185,6 +197,8 @@ bool Scene::execute(Thread& thread, const CompiledInstruction& ins)
     const auto wait = [&](Wait kind, std::uint32_t a = 0, std::uint32_t b = 0) {
         if (spec.indexed)
             thread.indexPending = false;
+        if (kind == Wait::Command)
+            commandEnded_[thread.place] = 0;
         thread.wait = kind;
         thread.waitA = a;
         thread.waitB = b;
@@ -278,7 +292,15 @@ bool Scene::execute(Thread& thread, const CompiledInstruction& ins)
     }
     case Op::DoCmd: {
         const auto group = resolve(thread, ins.args[0], indexed);
-        const auto handle = instance.startCommand(group, thread.id);
+        takenOver_.clear();
+        const auto handle = instance.startCommand(group, thread.id, thread.place, takenOver_);
+        for (const auto ended : takenOver_)
+            if (const auto place = instance.commandTag(ended); place != none)
+                commandEnded_[place] = 1;
+        if (instance.animating() && !isAnimating_[thread.instance]) {
+            isAnimating_[thread.instance] = 1;
+            startedAnimating_.push_back(thread.instance);
+        }
         if (instance.commandDone(handle)) {
             instance.releaseCommand(handle);
             event(thread, "command_end", definition.commandName(group));

@@ -44,7 +44,7 @@ bool turnTowards(double& yaw, double goal, double step)
 }  // namespace
 
 KinematicActor::KinematicActor(std::string name, const Vector& position, double yaw, KinematicActorOptions options)
-    : SmartObjUser(std::move(name)), options_(options), position_(position), yaw_(yaw)
+    : SmartObjUser(std::move(name)), options_(options), yaw_(yaw), position_(position)
 {
 }
 
@@ -52,12 +52,46 @@ void KinematicActor::setPose(const Vector& position, double yaw)
 {
     position_ = position;
     yaw_ = yaw;
+    positionPending_ = yawPending_ = false;
+    uncheckedCount_ = 0;
+}
+
+// The newest unchecked frame whose tangent has a heading gives the heading; if none has, the
+// one found before still does.
+void KinematicActor::checkHeadings() const
+{
+    for (auto k = uncheckedCount_; k-- > 0;) {
+        const Vector tangent = hermiteTangent(start_, startTangent_, end_, endTangent_, uncheckedU_[k]);
+        if (hasYaw(tangent)) {
+            yawTangent_ = tangent;
+            yawPending_ = true;
+            break;
+        }
+    }
+    uncheckedCount_ = 0;
+}
+
+void KinematicActor::resolvePose() const
+{
+    if (positionPending_) {
+        position_ = hermite(start_, startTangent_, end_, endTangent_, pathU_);
+        positionPending_ = false;
+    }
+    if (uncheckedCount_ > 0)
+        checkHeadings();
+    if (yawPending_) {
+        yaw_ = std::atan2(yawTangent_.x(), yawTangent_.z());  // yawOf, which has a yaw here
+        yawPending_ = false;
+    }
 }
 
 void KinematicActor::goTo(const Target& target, World&)
 {
+    resolvePose();
     following_ = false;
-    target_ = target;
+    targetPosition_ = target.position;
+    targetYaw_ = target.yaw;
+    targetTurn_ = target.turn;
     busy_ = true;
     const Vector travel = target.position - position_;
     if (travel.norm() < 1e-6) {
@@ -73,8 +107,9 @@ void KinematicActor::goTo(const Target& target, World&)
 
 void KinematicActor::startWalking()
 {
+    resolvePose();
     start_ = position_;
-    end_ = target_.position;
+    end_ = targetPosition_;
     const double length = (end_ - start_).norm();
     const Vector heading(std::sin(yaw_), 0, std::cos(yaw_));
     startTangent_ = heading * length;
@@ -87,14 +122,18 @@ void KinematicActor::startWalking()
         previous = point;
     }
     walked_ = 0;
+    total_ = arc_[samples];
+    upper_ = 0;
+    // A NaN would make every later sum NaN, the last one too.
+    arcSorted_ = !std::isnan(total_);
 }
 
 // Moves `distance` further along the path, at constant speed by arc length.
 void KinematicActor::walk(double distance)
 {
     walked_ += distance;
-    const double total = arc_[samples];
-    if (walked_ >= total) {
+    if (walked_ >= total_) {
+        resolvePose();
         position_ = end_;
         yaw_ = yawOf(end_ - start_, yaw_);
         const Vector tangent = hermiteTangent(start_, startTangent_, end_, endTangent_, 1);
@@ -102,19 +141,31 @@ void KinematicActor::walk(double distance)
         arrive();
         return;
     }
-    const auto upper = std::upper_bound(arc_.begin(), arc_.end(), walked_);
-    const auto i = static_cast<std::size_t>(std::max<std::ptrdiff_t>(1, upper - arc_.begin()));
+    // upper_bound: the walk only goes on, so the search goes on from where it ended, as long
+    // as everything before that is still not above (the arc lengths do not decrease).
+    std::size_t upper = upper_;
+    if (arcSorted_ && (upper == 0 || !(walked_ < arc_[upper - 1]))) [[likely]] {
+        while (upper <= samples && !(walked_ < arc_[upper]))
+            ++upper;
+    } else {
+        upper = static_cast<std::size_t>(std::upper_bound(arc_.begin(), arc_.end(), walked_) - arc_.begin());
+    }
+    upper_ = static_cast<std::uint32_t>(upper);
+    const auto i = std::max<std::size_t>(1, upper);
     const double span = arc_[i] - arc_[i - 1];
     const double fraction = span > 0 ? (walked_ - arc_[i - 1]) / span : 0;
     const double u = (static_cast<double>(i - 1) + fraction) / samples;
-    position_ = hermite(start_, startTangent_, end_, endTangent_, u);
-    yaw_ = yawOf(hermiteTangent(start_, startTangent_, end_, endTangent_, u), yaw_);
+    pathU_ = u;
+    positionPending_ = true;
+    if (uncheckedCount_ == unchecked)
+        checkHeadings();
+    uncheckedU_[uncheckedCount_++] = u;
 }
 
 // At the target: done, unless the position asks to face a direction the actor does not face yet.
 void KinematicActor::arrive()
 {
-    if (target_.turn && wrapAngle(target_.yaw - yaw_) != 0) {
+    if (targetTurn_ && wrapAngle(targetYaw_ - yaw_) != 0) {
         activity_ = Activity::TurnToTarget;
         return;
     }
@@ -145,7 +196,7 @@ void KinematicActor::update(World& world, double seconds)
         break;
     case Activity::Walking: walk(options_.speed * seconds); break;
     case Activity::TurnToTarget:
-        if (!target_.turn || turnTowards(yaw_, target_.yaw, options_.turnRate * seconds)) {
+        if (!targetTurn_ || turnTowards(yaw_, targetYaw_, options_.turnRate * seconds)) {
             activity_ = Activity::Idle;
             busy_ = false;
         }
@@ -166,6 +217,7 @@ void KinematicActor::update(World& world, double seconds)
 
 Vector KinematicActor::restingHand(Hand hand) const
 {
+    resolvePose();
     const double side = hand == Hand::Right ? -1 : 1;  // facing +z with y up, the right is -x
     const Vector local(side * 200, options_.shoulderHeight - 600, 150);
     return placement(position_, yaw_) * local;

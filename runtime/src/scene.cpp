@@ -5,6 +5,15 @@
 #include "somod/common/availability.h"
 
 namespace somod::runtime {
+namespace {
+
+// A hint to bring the cache line at `address` in; it changes nothing else.
+inline void prefetch(const void* address)
+{
+    __builtin_prefetch(address);
+}
+
+}  // namespace
 
 std::string_view toString(RequestStatus status)
 {
@@ -23,6 +32,19 @@ Scene::Scene(SceneOptions options) : options_(std::move(options)) {}
 
 Scene::~Scene() = default;
 
+// Whether the thread is to run now, as far as its watch tells.
+inline bool Scene::due(const Active& active) const
+{
+    switch (active.watch) {
+    case Watch::Run: return true;
+    case Watch::User: return !userBusy_[active.key];
+    case Watch::Command: return commandEnded_[active.place] != 0;
+    case Watch::Pause: return frame_ > static_cast<std::int64_t>(active.key);
+    case Watch::Finished: return false;
+    }
+    return true;
+}
+
 std::uint32_t Scene::place(std::shared_ptr<const Definition> definition, std::string name, const Vector& position,
                            double yawDegrees)
 {
@@ -30,6 +52,7 @@ std::uint32_t Scene::place(std::shared_ptr<const Definition> definition, std::st
     const double yaw = yawDegrees * 3.14159265358979323846 / 180.0;
     const auto& control = definition->objectControl();
     instances_.emplace_back(std::move(name), std::move(definition), position, yaw);
+    isAnimating_.push_back(0);
     for (const auto behavior : control)
         restarts_.push_back({index, behavior, frame_});
     return index;
@@ -39,8 +62,14 @@ std::uint32_t Scene::addUser(std::unique_ptr<SmartObjUser> user)
 {
     users_.push_back(std::move(user));
     userRequest_.push_back(none);
-    userIndex_[users_.back().get()] = static_cast<std::uint32_t>(users_.size() - 1);
-    return static_cast<std::uint32_t>(users_.size() - 1);
+    userWalks_.push_back(0);
+    const auto index = static_cast<std::uint32_t>(users_.size() - 1);
+    auto& busy = users_.back()->busy_;
+    userBusy_.push_back(busy ? 1 : 0);
+    busy.copy_ = &userBusy_;
+    busy.index_ = index;
+    userIndex_[users_.back().get()] = index;
+    return index;
 }
 
 std::optional<std::uint32_t> Scene::request(std::uint32_t instance, std::string_view behavior,
@@ -81,8 +110,8 @@ bool Scene::idle() const
 {
     if (!waiting_.empty())
         return false;
-    for (const auto& thread : threads_)
-        if (thread.request != none)
+    for (const auto& active : active_)
+        if (threads_[active.place].request != none)
             return false;
     return std::all_of(userRequest_.begin(), userRequest_.end(), [](std::uint32_t r) { return r == none; });
 }
@@ -112,19 +141,19 @@ void Scene::startRequests()
         }
         state.started = frame_;
         state.status = RequestStatus::Running;
-        if (user != none)
+        if (user != none) {
             userRequest_[user] = id;
+            userWalks_[user] = state.walkTo ? 1 : 0;
+        }
         if (state.walkTo) {
             users_[user]->goTo({*state.walkTo, 0, false}, *this);
             continue;
         }
         const auto& instance = instances_[state.instance];
         const auto& definition = instance.definition();
-        const auto& behavior = definition.model().behaviors[state.behavior];
-        if (!availability(definition.names(), behavior, instance.variables).available) {
+        if (!definition.available(state.behavior, instance.variables)) {
             // It never runs, but it is traced like the others, with the thread it would have had.
-            startThread(state.instance, state.behavior, user, id);
-            auto& thread = threads_.back();
+            auto& thread = startThread(state.instance, state.behavior, user, id);
             thread.finished = true;
             thread.outcome = RequestStatus::Unavailable;
             thread.stack.clear();
@@ -135,75 +164,180 @@ void Scene::startRequests()
     waiting_.resize(kept);
 }
 
-void Scene::startThread(std::uint32_t instance, std::uint32_t behavior, std::uint32_t user, std::uint32_t request)
+Scene::Thread& Scene::startThread(std::uint32_t instance, std::uint32_t behavior, std::uint32_t user,
+                                  std::uint32_t request)
 {
-    Thread thread;
+    std::uint32_t place = 0;
+    if (!freeThreads_.empty()) {
+        place = freeThreads_.back();
+        freeThreads_.pop_back();
+    } else {
+        place = static_cast<std::uint32_t>(threads_.size());
+        threads_.emplace_back();
+        commandEnded_.push_back(0);
+    }
+    Thread& thread = threads_[place];
+    // A fresh thread, keeping the memory of the stack of the one that was here before.
+    auto stack = std::move(thread.stack);
+    stack.clear();
+    thread = Thread{};
+    thread.stack = std::move(stack);
     thread.id = nextThreadId_++;
     thread.instance = instance;
     thread.user = user;
     thread.request = request;
     thread.root = behavior;
+    thread.place = place;
     thread.stack.push_back({behavior, 0, false});
-    threads_.push_back(std::move(thread));
+    active_.push_back({place, Watch::Run, 0, instance});
     if (request != none)
-        event(threads_.back(), "request_start");
+        event(thread, "request_start");
+    return thread;
 }
 
 void Scene::step()
 {
     // Object control behaviors start when the object is placed, and again the frame after they end.
-    std::size_t kept = 0;
+    std::size_t restartsKept = 0;
     for (const auto& restart : restarts_) {
         if (restart.frame <= frame_)
             startThread(restart.instance, restart.behavior, none, none);
         else
-            restarts_[kept++] = restart;
+            restarts_[restartsKept++] = restart;
     }
-    restarts_.resize(kept);
+    restarts_.resize(restartsKept);
     startRequests();
 
     // Each thread in creation order runs its local instructions up to its next long one.
-    for (auto& thread : threads_) {
+    // (A thread that runs reads its instance and its user, far apart in memory: those of the
+    // threads a few places ahead that look due are asked for while this one runs.)
+    // (Small scenes stay in the caches and need none of it.)
+    const bool fetchAhead = active_.size() > 4096;
+    for (std::size_t k = 0; k < active_.size(); ++k) {
+        if (fetchAhead && k + 12 < active_.size() && due(active_[k + 12])) {
+            const auto& ahead = active_[k + 12];
+            const auto* thread = reinterpret_cast<const char*>(&threads_[ahead.place]);
+            prefetch(thread);
+            prefetch(thread + 64);
+            const auto& instance = instances_[ahead.instance];
+            prefetch(&instance);
+            prefetch(reinterpret_cast<const char*>(&instance) + 64);
+            instance.prefetchState();
+            if (ahead.watch == Watch::User)
+                prefetch(users_[ahead.key].get());
+        }
+        auto& active = active_[k];
+        if (!due(active))
+            continue;
+        Thread& thread = threads_[active.place];
         current_ = &thread;
         run(thread);
+        watch(active, thread);
     }
     current_ = nullptr;
 
-    // Objects move, then users (who may ride a part that moved).
-    for (auto& instance : instances_) {
-        if (!instance.animating())
-            continue;
-        ended_.clear();
-        instance.advance(ended_);
-        for (const auto handle : ended_) {
-            if (!options_.trace)
-                continue;
-            const auto owner = instance.commandOwner(handle);
-            const auto it = std::lower_bound(threads_.begin(), threads_.end(), owner,
-                                             [](const Thread& t, std::uint32_t id) { return t.id < id; });
-            if (it != threads_.end() && it->id == owner)
-                event(*it, "command_end", instance.definition().commandName(instance.commandGroup(handle)));
-        }
+    // Objects move, in index order, then users (who may ride a part that moved). Only the
+    // instances a command moves are visited; those that started moving in this frame join.
+    if (!startedAnimating_.empty()) {
+        std::sort(startedAnimating_.begin(), startedAnimating_.end());
+        const auto middle = static_cast<std::ptrdiff_t>(animating_.size());
+        animating_.insert(animating_.end(), startedAnimating_.begin(), startedAnimating_.end());
+        std::inplace_merge(animating_.begin(), animating_.begin() + middle, animating_.end());
+        startedAnimating_.clear();
     }
+    // (The instances and the users are far apart in memory: each loop asks for the ones a few
+    // steps ahead to be fetched while it works on this one.)
+    std::size_t stillAnimating = 0;
+    const bool fetchInstances = instances_.size() > 2048;
+    for (std::size_t k = 0; k < animating_.size(); ++k) {
+        if (fetchInstances && k + 8 < animating_.size())
+            prefetch(&instances_[animating_[k + 8]]);
+        if (fetchInstances && k + 4 < animating_.size())
+            instances_[animating_[k + 4]].prefetchMotion();
+        const auto index = animating_[k];
+        auto& instance = instances_[index];
+        if (instance.animating()) {
+            ended_.clear();
+            instance.advance(ended_);
+            for (const auto handle : ended_) {
+                if (const auto place = instance.commandTag(handle); place != none)
+                    commandEnded_[place] = 1;
+                if (!options_.trace)
+                    continue;
+                const auto owner = instance.commandOwner(handle);
+                const auto it = std::lower_bound(
+                    active_.begin(), active_.end(), owner,
+                    [this](const Active& active, std::uint32_t id) { return threads_[active.place].id < id; });
+                if (it != active_.end() && threads_[it->place].id == owner)
+                    event(threads_[it->place], "command_end",
+                          instance.definition().commandName(instance.commandGroup(handle)));
+            }
+        }
+        if (instance.animating())
+            animating_[stillAnimating++] = index;
+        else
+            isAnimating_[index] = 0;
+    }
+    animating_.resize(stillAnimating);
     const double seconds = secondsPerFrame();
+    const bool fetchUsers = users_.size() > 4096;
     for (std::size_t u = 0; u < users_.size(); ++u) {
+        if (fetchUsers && u + 8 < users_.size()) {
+            // A user that is not busy usually has little to do (a kinematic actor, one line).
+            const auto* ahead = reinterpret_cast<const char*>(users_[u + 8].get());
+            prefetch(ahead);
+            if (userBusy_[u + 8]) {
+                prefetch(ahead + 64);
+                prefetch(ahead + 128);
+            }
+        }
         users_[u]->update(*this, seconds);
-        const auto request = userRequest_[u];
-        if (request != none && requests_[request].walkTo && !users_[u]->busy()) {
+        if (userWalks_[u] && !users_[u]->busy()) {
+            const auto request = userRequest_[u];
             requests_[request].status = RequestStatus::Done;
             requests_[request].ended = frame_;
             userRequest_[u] = none;
+            userWalks_[u] = 0;
         }
     }
 
     // Ended threads leave; object control ones start again at the next frame.
-    std::erase_if(threads_, [this](Thread& thread) {
-        if (!thread.finished)
-            return false;
-        endThread(thread);
-        return true;
-    });
+    // (A thread finishes only while it runs, so its watch says whether it did.)
+    std::size_t kept = 0;
+    for (const auto& active : active_) {
+        if (active.watch != Watch::Finished) {
+            active_[kept++] = active;
+            continue;
+        }
+        endThread(threads_[active.place]);
+        freeThreads_.push_back(active.place);
+    }
+    active_.resize(kept);
     ++frame_;
+}
+
+// What the thread waits for now that it stopped, for the scheduler's next look.
+void Scene::watch(Active& active, const Thread& thread)
+{
+    active.watch = Watch::Run;
+    if (thread.finished) {
+        active.watch = Watch::Finished;
+        return;
+    }
+    switch (thread.wait) {
+    case Wait::User:
+        active.watch = Watch::User;
+        active.key = thread.user;
+        break;
+    case Wait::Command: active.watch = Watch::Command; break;
+    case Wait::Pause:
+        active.watch = Watch::Pause;
+        active.key = thread.waitA;
+        break;
+    case Wait::None:
+    case Wait::Variables:
+    case Wait::UserProperty: break;
+    }
 }
 
 void Scene::endThread(Thread& thread)
@@ -219,8 +353,10 @@ void Scene::endThread(Thread& thread)
     state.status = thread.outcome;
     state.reason = thread.reason;
     state.ended = frame_;
-    if (thread.user != none)
+    if (thread.user != none) {
         userRequest_[thread.user] = none;
+        userWalks_[thread.user] = 0;
+    }
     if (options_.trace) {
         TraceRecord record;
         record.frame = frame_;
@@ -269,15 +405,17 @@ void Scene::reachEnded(const SmartObjUser& user, const GestureTask& task, double
         return;
     const auto index = userIndex_.at(&user);
     const auto request = userRequest_[index];
-    const auto it = std::find_if(threads_.begin(), threads_.end(),
-                                 [request](const Thread& t) { return t.request == request && request != none; });
+    const auto it = std::find_if(active_.begin(), active_.end(), [this, request](const Active& active) {
+        return threads_[active.place].request == request && request != none;
+    });
     TraceRecord record;
     record.frame = frame_;
-    record.thread = it != threads_.end() ? it->id : 0;
+    record.thread = it != active_.end() ? threads_[it->place].id : 0;
     record.object = instances_[task.instance].name();
     record.actor = &user.name();
-    if (it != threads_.end())
-        record.behavior = instances_[task.instance].definition().behaviors()[it->stack.back().behavior].name;
+    if (it != active_.end())
+        record.behavior =
+            instances_[task.instance].definition().behaviors()[threads_[it->place].stack.back().behavior].name;
     record.event = "reach_end";
     record.gesture = gesture(task.instance, task.gesture).name;
     record.hand = task.hand == Hand::Left ? leftHandName : rightHandName;

@@ -26,9 +26,16 @@ Affine placement(const Vector& position, double yaw)
     return affine;
 }
 
+bool hasYaw(const Vector& direction)
+{
+    // hypot(x, z) >= max(|x|, |z|): a component of 2e-9 or more decides without computing it.
+    return std::fabs(direction.x()) >= 2e-9 || std::fabs(direction.z()) >= 2e-9 ||
+           !(std::hypot(direction.x(), direction.z()) < 1e-9);
+}
+
 double yawOf(const Vector& direction, double fallback)
 {
-    if (std::hypot(direction.x(), direction.z()) < 1e-9)
+    if (!hasYaw(direction))
         return fallback;
     return std::atan2(direction.x(), direction.z());
 }

@@ -10,6 +10,10 @@ target_link_libraries(somod_bench_support PUBLIC somod::formats benchmark::bench
 add_executable(bench_formats bench_formats.cpp)
 target_link_libraries(bench_formats PRIVATE somod_bench_support nlohmann_json::nlohmann_json somod::options)
 
+add_executable(bench_runtime bench_runtime.cpp)
+target_link_libraries(bench_runtime PRIVATE somod_bench_support somod::runtime somod::options)
+target_compile_definitions(bench_runtime PRIVATE SOMOD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
 # The star-vertex mesh against OpenMesh (Debian's libopenmesh-dev, which installs a CMake config
 # with the OpenMeshCore target; its headers are system headers, so they add no warnings).
 find_package(OpenMesh REQUIRED CONFIG)

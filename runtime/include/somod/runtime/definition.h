@@ -12,6 +12,7 @@
 #include "somod/common/diagnostic.h"
 #include "somod/common/nametable.h"
 #include "somod/common/smartobject.h"
+#include "somod/runtime/transform.h"
 
 namespace somod::runtime {
 
@@ -78,6 +79,9 @@ public:
     std::span<const CompiledBehavior> behaviors() const { return behaviors_; }
     std::span<const std::uint32_t> objectControl() const { return objectControl_; }
     std::optional<std::uint32_t> behavior(std::string_view name) const;
+    // somod::availability() of a behavior with these variable values, decided from what was
+    // worked out at load where no UseIndex comes into it.
+    bool available(std::uint32_t behavior, std::span<const double> values) const;
 
     const Operand& operand(std::uint32_t index) const { return operands_[index]; }
     std::span<const std::pair<std::uint32_t, std::uint32_t>> variants(const Operand& operand) const;
@@ -96,12 +100,18 @@ public:
     // Parts ordered so that every parent comes before its children.
     std::span<const std::uint32_t> partOrder() const { return partOrder_; }
     std::span<const std::int32_t> parents() const { return parents_; }
+    // Each action's movement, and each part's positioning matrix and its inverse, worked out
+    // once for every instance.
+    const ActionMotion& motion(std::uint32_t action) const { return motions_[action]; }
+    const Affine& rest(std::uint32_t part) const { return rest_[part]; }
+    const Affine& restInverse(std::uint32_t part) const { return restInverse_[part]; }
 
 private:
     Definition(SmartObject object, std::string fileName);
     void compilePlans();
     void compileCommands();
     void compileParts();
+    void compileAvailability();
     std::uint32_t addOperand(FeatureKind kind, ParamKind param, const Argument& arg, bool indexed);
     std::uint32_t resolve(FeatureKind kind, std::string_view name) const;
 
@@ -122,6 +132,16 @@ private:
     std::vector<std::vector<std::uint32_t>> partPairs_;
     std::vector<std::uint32_t> partOrder_;
     std::vector<std::int32_t> parents_;
+    std::vector<ActionMotion> motions_;  // by action
+    std::vector<Affine> rest_;           // by part
+    std::vector<Affine> restInverse_;
+    // By behavior: never or always available, available when variables a and b are equal,
+    // or ask somod::availability().
+    struct Decision {
+        enum class Kind : std::uint8_t { Never, Always, Equal, Ask } kind = Kind::Ask;
+        std::uint32_t a = 0, b = 0;
+    };
+    std::vector<Decision> decisions_;
 };
 
 }  // namespace somod::runtime

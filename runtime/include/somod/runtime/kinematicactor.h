@@ -21,8 +21,16 @@ class KinematicActor final : public SmartObjUser {
 public:
     KinematicActor(std::string name, const Vector& position, double yaw, KinematicActorOptions options = {});
 
-    Vector position() const override { return position_; }
-    double yaw() const override { return yaw_; }
+    Vector position() const override
+    {
+        resolvePose();
+        return position_;
+    }
+    double yaw() const override
+    {
+        resolvePose();
+        return yaw_;
+    }
     void goTo(const Target& target, World& world) override;
     void doGesture(const GestureTask& task, World& world) override;
     void update(World& world, double seconds) override;
@@ -36,26 +44,48 @@ private:
     void startWalking();
     void arrive();
     void walk(double distance);
+    void resolvePose() const;
+    void checkHeadings() const;
     Vector restingHand(Hand hand) const;
 
-    enum class Activity { Idle, TurnToPath, Walking, TurnToTarget, Reaching };
+    enum class Activity : std::uint8_t { Idle, TurnToPath, Walking, TurnToTarget, Reaching };
     static constexpr std::size_t samples = 24;
+    static constexpr std::size_t unchecked = 5;
 
-    KinematicActorOptions options_;
-    Vector position_;
-    double yaw_;
+    // While walking, the point and the heading are worked out when read (resolvePose): the
+    // point from the path parameter of the last frame; the heading from the tangent of the
+    // last frame whose tangent has one (yawOf keeps the heading otherwise), looked for among
+    // the parameters of the frames not checked yet. A frame computes neither, and both come
+    // out as if every frame had.
+    //
+    // (Layout: update() reads the activity first, in the object's first cache line with the
+    // base's flags; turning reads the next line; walking reads that one, the one after, and
+    // the arc lengths around its place.)
     Activity activity_ = Activity::Idle;
-    Target target_;
-    // The path: a cubic Hermite curve and its arc length at evenly spaced parameters.
-    Vector start_ = Vector::Zero(), startTangent_ = Vector::Zero(), end_ = Vector::Zero(), endTangent_ = Vector::Zero();
-    std::array<double, samples + 1> arc_{};
-    double walked_ = 0;
-    double pathYaw_ = 0;
-    // The gesture.
-    GestureTask gesture_;
-    int reachFrames_ = 0;
-    int reachFrame_ = 0;
     bool following_ = false;
+    mutable bool positionPending_ = false;
+    mutable bool yawPending_ = false;   // yawTangent_ gives the heading
+    bool arcSorted_ = false;            // arc_ holds no NaN (so it does not decrease)
+    mutable std::uint8_t uncheckedCount_ = 0;
+    int reachFrame_ = 0;   // the gesture's reaching phase
+    int reachFrames_ = 0;
+    KinematicActorOptions options_;
+    mutable double yaw_;
+    double targetYaw_ = 0;     // the target: where to face there, if targetTurn_
+    double pathYaw_ = 0;
+    bool targetTurn_ = false;
+    std::uint32_t upper_ = 0;  // where the last look-up in arc_ ended
+    // The path: a cubic Hermite curve and its arc length at evenly spaced parameters.
+    double walked_ = 0;
+    double total_ = 0;     // arc_[samples]
+    double pathU_ = 0;     // the path parameter of the last frame
+    mutable std::array<double, unchecked> uncheckedU_{};  // oldest first
+    std::array<double, samples + 1> arc_{};
+    mutable Vector yawTangent_ = Vector::Zero();
+    mutable Vector position_;
+    Vector start_ = Vector::Zero(), startTangent_ = Vector::Zero(), end_ = Vector::Zero(), endTangent_ = Vector::Zero();
+    Vector targetPosition_ = Vector::Zero();
+    GestureTask gesture_;
 };
 
 }  // namespace somod::runtime

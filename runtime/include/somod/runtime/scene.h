@@ -89,7 +89,7 @@ public:
     const SmartObjUser& user(std::uint32_t index) const { return *users_[index]; }
     SmartObjUser& user(std::uint32_t index) { return *users_[index]; }
     std::size_t userCount() const { return users_.size(); }
-    std::size_t threadCount() const { return threads_.size(); }
+    std::size_t threadCount() const { return active_.size(); }
     // What the scene reports that is not an error of a request (a skipped PythonFunc).
     const std::vector<std::string>& notes() const { return notes_; }
 
@@ -112,26 +112,28 @@ private:
     };
     enum class Wait : std::uint8_t { None, User, Command, Variables, UserProperty, Pause };
     // A plan thread (thesis 5.3): a program counter and a call stack, not an OS thread.
+    // What a waiting thread checks every frame comes first, in one cache line.
     struct Thread {
-        std::uint32_t id = 0;
-        std::uint32_t instance = 0;
+        bool finished = false;
+        Wait wait = Wait::None;
+        bool indexPending = false;
+        RequestStatus outcome = RequestStatus::Done;
         std::uint32_t user = none;
+        std::uint32_t instance = 0;
+        std::uint32_t waitA = 0, waitB = 0;  // what it waits for: variables, a command, a frame
+        std::uint32_t id = 0;
         std::uint32_t request = none;  // none for object control
         std::uint32_t root = 0;        // the behavior it started with
+        std::uint32_t slot = none;     // the position its user was last sent to on this object
+        std::uint32_t place = 0;       // in threads_
         std::vector<CallFrame> stack;
-        Wait wait = Wait::None;
-        std::uint32_t waitA = 0, waitB = 0;  // what it waits for: variables, a command, a frame
         std::string_view waitText;
-        std::uint32_t slot = none;  // the position its user was last sent to on this object
-        double index = 0;           // a pending UseIndex
-        bool indexPending = false;
-        bool finished = false;
-        RequestStatus outcome = RequestStatus::Done;
+        double index = 0;              // a pending UseIndex
         std::string reason;
     };
 
     void startRequests();
-    void startThread(std::uint32_t instance, std::uint32_t behavior, std::uint32_t user, std::uint32_t request);
+    Thread& startThread(std::uint32_t instance, std::uint32_t behavior, std::uint32_t user, std::uint32_t request);
     void run(Thread& thread);
     bool waitOver(Thread& thread);
     bool allUsersHave(std::uint32_t instance, std::string_view property) const;
@@ -151,10 +153,34 @@ private:
     std::vector<Instance> instances_;
     std::vector<std::unique_ptr<SmartObjUser>> users_;
     std::vector<std::uint32_t> userRequest_;  // the running request of each user, or none
+    std::vector<std::uint8_t> userWalks_;     // whether that request is a walk
     std::unordered_map<const SmartObjUser*, std::uint32_t> userIndex_;
     std::vector<RequestState> requests_;
     std::vector<std::uint32_t> waiting_;      // requests not started, in order
+    // The threads live in a pool whose places are reused (with their stacks' memory).
+    // `active_` lists the running ones in creation order with what each waited for when it
+    // last stopped, so that the scheduler passes over one whose wait goes on without looking
+    // at the thread: a user still busy (userBusy_, a copy of each user's flag), a command not
+    // ended (commandEnded_, set by place when the command of the thread there ends), a Pause
+    // in its frame. The other waits are checked on the thread itself.
+    enum class Watch : std::uint8_t { Run, User, Command, Pause, Finished };
+    struct Active {
+        std::uint32_t place = 0;
+        Watch watch = Watch::Run;
+        std::uint32_t key = 0;  // the user, or the frame of the Pause
+        std::uint32_t instance = 0;
+    };
+    void watch(Active& active, const Thread& thread);
+    bool due(const Active& active) const;
     std::vector<Thread> threads_;
+    std::vector<Active> active_;
+    std::vector<std::uint32_t> freeThreads_;
+    std::vector<std::uint8_t> userBusy_;      // by user
+    std::vector<std::uint8_t> commandEnded_;  // by place
+    // The instances with a command moving a part, in index order.
+    std::vector<std::uint32_t> animating_;
+    std::vector<std::uint32_t> startedAnimating_;  // those that joined in this frame
+    std::vector<std::uint8_t> isAnimating_;    // by instance: in one of the two lists
     struct Restart {
         std::uint32_t instance, behavior;
         std::int64_t frame;
@@ -162,6 +188,7 @@ private:
     std::vector<Restart> restarts_;           // object control behaviors to start again
     std::vector<std::string> notes_;
     std::vector<std::uint32_t> ended_;         // scratch: commands that ended this frame
+    std::vector<std::uint32_t> takenOver_;     // scratch: commands a DoCmd ended
     std::uint32_t nextThreadId_ = 1;
     std::int64_t frame_ = 0;
     const Thread* current_ = nullptr;          // the thread running now, for reachEnded

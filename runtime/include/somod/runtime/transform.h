@@ -23,6 +23,8 @@ Affine placement(const Vector& position, double yaw);
 // The yaw (radians about +y, 0 facing +z) of a horizontal direction, or `fallback` when
 // the direction has no horizontal part.
 double yawOf(const Vector& direction, double fallback);
+// Whether yawOf takes the direction's own yaw (it has a horizontal part), not the fallback.
+bool hasYaw(const Vector& direction);
 
 // An action's movement at parameter t, decomposed once: a matrix action moves its
 // translation linearly and its rotation by slerp from the identity (a scale, if any,

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -16,14 +17,18 @@ namespace somod::runtime {
 // and keeps the user busy() until the user is done; update() advances the user one frame.
 // Local ones (properties, attachment) complete at once. An interaction requested without a
 // user has none: the interpreter then completes every user instruction at once.
-class SmartObjUser {
+//
+// (Layout: a scene visits every user every frame, so what update() reads first, the flags
+// and the attachment, sits with the virtual table pointer in the object's first cache line,
+// where a subclass's first members follow; the rest is out of line.)
+class alignas(64) SmartObjUser {
 public:
-    explicit SmartObjUser(std::string name) : name_(std::move(name)) {}
+    explicit SmartObjUser(std::string name);
     virtual ~SmartObjUser() = default;
     SmartObjUser(const SmartObjUser&) = delete;
     SmartObjUser& operator=(const SmartObjUser&) = delete;
 
-    const std::string& name() const { return name_; }
+    const std::string& name() const { return details_->name; }
     virtual Vector position() const = 0;
     virtual double yaw() const = 0;  // radians about +y, 0 facing +z
 
@@ -41,7 +46,7 @@ public:
     void addProperty(std::string_view text);
     void removeProperty(std::string_view text);
     std::size_t countProperty(std::string_view text) const;
-    const std::vector<std::string>& properties() const { return properties_; }
+    const std::vector<std::string>& properties() const { return details_->properties; }
     static std::string lowerCase(std::string_view text);
 
 protected:
@@ -50,13 +55,37 @@ protected:
     // a frame, after the user's own movement.
     void ride(const World& world);
 
-    bool busy_ = false;
+    // Whether the last long instruction is still running; assigned like a bool. The scene the
+    // user acts in keeps a copy of it beside the other users' (its waiting plan threads look
+    // there, not in each user), which every assignment updates.
+    class BusyFlag {
+    public:
+        BusyFlag& operator=(bool value)
+        {
+            value_ = value;
+            if (copy_)
+                (*copy_)[index_] = value;
+            return *this;
+        }
+        operator bool() const { return value_; }
+
+    private:
+        friend class Scene;
+        bool value_ = false;
+        std::uint32_t index_ = 0;
+        std::vector<std::uint8_t>* copy_ = nullptr;
+    };
+    BusyFlag busy_;
 
 private:
-    std::string name_;
+    friend class Scene;
+    struct Details {
+        std::string name;
+        Affine lastPartFrame = Affine::Identity();
+        std::vector<std::string> properties;
+    };
     std::optional<Attachment> attachment_;
-    Affine lastPartFrame_ = Affine::Identity();
-    std::vector<std::string> properties_;
+    std::unique_ptr<Details> details_;
 };
 
 }  // namespace somod::runtime
