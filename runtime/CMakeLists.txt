@@ -13,6 +13,10 @@ add_library(somod_runtime
   src/user.cpp
 )
 add_library(somod::runtime ALIAS somod_runtime)
+# The articulated actor's skeleton, inverse kinematics and push action (issue 4; docs/ik.md).
+target_sources(somod_runtime PRIVATE
+  src/actor/skeleton.cpp
+)
 target_include_directories(somod_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(somod_runtime PUBLIC somod::formats Eigen3::Eigen
                       PRIVATE nlohmann_json::nlohmann_json somod::options)
