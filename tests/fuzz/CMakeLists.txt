@@ -10,3 +10,9 @@ endforeach()
 add_executable(fuzz_mesh_builder fuzz_mesh_builder.cpp)
 target_link_libraries(fuzz_mesh_builder PRIVATE somod::common somod::options)
 target_link_options(fuzz_mesh_builder PRIVATE -fsanitize=fuzzer)
+
+# The scenario reader of sotool play (runtime), and playing what it reads for a few frames.
+add_executable(fuzz_scenario_reader fuzz_scenario_reader.cpp)
+target_link_libraries(fuzz_scenario_reader PRIVATE somod::runtime somod::options)
+target_compile_definitions(fuzz_scenario_reader PRIVATE SOMOD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_options(fuzz_scenario_reader PRIVATE -fsanitize=fuzzer)
