@@ -21,3 +21,18 @@ add_library(somod_formats
 add_library(somod::formats ALIAS somod_formats)
 target_include_directories(somod_formats PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(somod_formats PUBLIC somod::common PRIVATE nlohmann_json::nlohmann_json somod::options)
+
+# Geometry of parts (issue 6): Assimp for the common formats, Coin3D for Open Inventor. A library
+# of its own, so that what links somod::formats alone (a simulator) needs no Coin. No Qt.
+find_package(assimp REQUIRED)
+find_package(Coin REQUIRED)
+add_library(somod_geometry
+  src/geometry/assimpreader.cpp
+  src/geometry/coinreader.cpp
+  src/geometry/geometrylibrary.cpp
+  src/geometry/geometryunits.cpp
+  src/geometry/meshconversion.cpp
+)
+add_library(somod::geometry ALIAS somod_geometry)
+target_include_directories(somod_geometry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(somod_geometry PUBLIC somod::formats PRIVATE assimp::assimp Coin::Coin somod::options)

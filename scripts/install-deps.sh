@@ -8,6 +8,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev       # tests and benchmarks
   libeigen3-dev nlohmann-json3-dev                 # libraries of common/ and formats/
   libassimp-dev                                    # geometry files (sotool mesh-stats)
+  libcoin-dev                                      # Open Inventor part files (.iv) through Coin3D; no Qt (SoQt is apart)
   libopenmesh-dev                                  # the peer of bench_starvertex
   python3 python3-jsonschema                       # checks the JSON files against the schema
   qt6-base-dev qt6-base-dev-tools                  # the somod modeler (Qt 6 Widgets)

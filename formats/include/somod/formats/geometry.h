@@ -3,7 +3,7 @@
 // The geometry of a smart object's parts: any file Assimp reads (OBJ, glTF/GLB, FBX, Collada,
 // STL, PLY, 3DS, X3D, OFF, ...) and Open Inventor `.iv` files (through Coin3D), converted to the
 // star-vertex mesh of common/ and from there to render buffers. No Qt. Link the CMake target
-// somod::geometry (it brings Assimp and Coin; somod::formats alone does not). See docs/geometry.md.
+// somod::geometry (Assimp and Coin come with it). See docs/geometry.md.
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -78,12 +78,13 @@ struct GeometryOrigin {
     std::string objectFile;    // empty: report against the geometry file itself
     SourceLocation location;   // the part's file name in objectFile
     std::string part;          // the part's name, for the message
+    std::string partFile;      // the file as the part names it, for the message (empty: as passed to load)
 };
 
 // The side of the placeholder box, in millimetres; it is centred on the part's origin.
 inline constexpr float placeholderBoxSize = 100.0f;
 
-// The placeholder box alone (one mesh, 8 vertices, 12 triangles), shared.
+// The placeholder box alone (one mesh of six quads, 24 vertices, 12 triangles), shared.
 std::shared_ptr<const Geometry> placeholderGeometry();
 
 // Lower-case extensions with the dot (".obj", ".iv", ...) that load() reads.
