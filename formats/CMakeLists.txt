@@ -36,3 +36,9 @@ add_library(somod_geometry
 add_library(somod::geometry ALIAS somod_geometry)
 target_include_directories(somod_geometry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(somod_geometry PUBLIC somod::formats PRIVATE assimp::assimp Coin::Coin somod::options)
+
+# BVH motion capture (the test actor's walk, issue 4) through Assimp's BVH importer, checked
+# first by our own reader for positioned diagnostics.
+find_package(assimp CONFIG REQUIRED)
+target_sources(somod_formats PRIVATE src/bvh.cpp src/bvhcheck.cpp)
+target_link_libraries(somod_formats PRIVATE assimp::assimp)

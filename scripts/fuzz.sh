@@ -24,3 +24,4 @@ dict="$PWD/tests/fuzz/so.dict" run fuzz_legacy_reader so \
 dict="" run fuzz_json_reader json tests/golden/*.json tests/malformed/json/*.json
 dict="" run fuzz_mesh_builder mesh tests/fuzz/mesh/*.bin
 dict="" run fuzz_scenario_reader scenario tests/scenarios/*.json
+dict="$PWD/tests/fuzz/bvh.dict" run fuzz_bvh_reader bvh resources/actors/*.bvh

@@ -83,3 +83,8 @@ somod_test(mesh_tests unit
 somod_test(mesh_command_tests unit mesh/meshstats_command_test.cpp LIBS somod::formats nlohmann_json::nlohmann_json)
 target_compile_definitions(mesh_command_tests PRIVATE SOTOOL_PATH="$<TARGET_FILE:sotool>")
 add_dependencies(mesh_command_tests sotool)
+
+# The test actor (issue 4): BVH reader, joint mapping and skeleton, resources, walking, the articulated actor.
+somod_test(actor_tests unit
+  actor/bvh_test.cpp
+  LIBS somod::runtime nlohmann_json::nlohmann_json)

@@ -16,3 +16,8 @@ add_executable(fuzz_scenario_reader fuzz_scenario_reader.cpp)
 target_link_libraries(fuzz_scenario_reader PRIVATE somod::runtime somod::options)
 target_compile_definitions(fuzz_scenario_reader PRIVATE SOMOD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_options(fuzz_scenario_reader PRIVATE -fsanitize=fuzzer)
+
+# The BVH reader (the test actor's motion, issue 4): the text checker, then Assimp's importer.
+add_executable(fuzz_bvh_reader fuzz_bvh_reader.cpp)
+target_link_libraries(fuzz_bvh_reader PRIVATE somod::formats somod::options)
+target_link_options(fuzz_bvh_reader PRIVATE -fsanitize=fuzzer)
