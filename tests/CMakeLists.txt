@@ -88,3 +88,13 @@ add_dependencies(mesh_command_tests sotool)
 somod_test(actor_tests unit
   actor/bvh_test.cpp
   LIBS somod::runtime nlohmann_json::nlohmann_json)
+
+# Geometry import (issue 6): Assimp and Coin files written here and made by others, the library's
+# cache and placeholders, malformed files, and the templates' own part files.
+somod_test(geometry_tests unit
+  geometry/import_test.cpp
+  geometry/inventor_test.cpp
+  geometry/library_test.cpp
+  geometry/malformed_test.cpp
+  geometry/templates_test.cpp
+  LIBS somod::geometry)

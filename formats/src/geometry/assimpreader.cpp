@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "rawmesh.h"
+#include "somod/formats/fileio.h"
 #include "somod/formats/geometryunits.h"
 
 namespace somod::geometry {
@@ -162,13 +163,30 @@ void walk(const aiScene& scene, const aiNode& node, const Eigen::Matrix4f& paren
             walk(scene, *node.mChildren[c], here, out, depth + 1);
 }
 
-RawGeometry convertScene(const aiScene* scene, const Assimp::Importer& importer, const std::string& extension)
+// Assimp's words for what went wrong, in a designer's where they are cryptic.
+std::string explain(const std::string& error, const std::string& extension)
+{
+    if (error.empty())
+        return "Assimp cannot read it";
+    if (error.find("No meshes remaining") != std::string::npos)
+        return "it holds no surface: only points and lines, which bound none";
+    if (error.find("mNumMeshes is 0") != std::string::npos)
+        return "Assimp found no mesh in it (is it really a '" + extension + "' file?)";
+    if (error.find("No suitable reader found") != std::string::npos)
+        return "its contents are not a '" + extension + "' file that Assimp recognises";
+    return "Assimp: " + error;
+}
+
+RawGeometry convertScene(const aiScene* scene, const Assimp::Importer& importer, const std::string& extension,
+                         std::string_view bytes)
 {
     RawGeometry out;
     out.reader = "assimp";
     if (scene == nullptr) {
-        std::string error = importer.GetErrorString();
-        out.problem = error.empty() ? "Assimp cannot read it" : "Assimp: " + error;
+        // Assimp rarely says where; for OBJ, our own look at the faces finds the line.
+        if (extension == ".obj" && checkObjFaces(bytes, out.problem, out.line))
+            return out;
+        out.problem = explain(importer.GetErrorString(), extension);
         return out;
     }
     const GeometryFrame frame = frameOf(*scene, extension);
@@ -192,12 +210,79 @@ std::string lowerExtension(std::string_view extension)
 
 }  // namespace
 
+bool checkObjFaces(std::string_view bytes, std::string& problem, std::uint32_t& line)
+{
+    std::size_t vertices = 0;
+    std::uint32_t number = 0;
+    for (std::size_t start = 0; start < bytes.size();) {
+        auto end = bytes.find('\n', start);
+        if (end == std::string_view::npos)
+            end = bytes.size();
+        std::string_view text = bytes.substr(start, end - start);
+        start = end + 1;
+        ++number;
+        while (!text.empty() && (text.front() == ' ' || text.front() == '\t'))
+            text.remove_prefix(1);
+        if (text.starts_with("v ") || text.starts_with("v\t")) {
+            ++vertices;
+            continue;
+        }
+        if (!(text.starts_with("f ") || text.starts_with("f\t")))
+            continue;
+        std::size_t corners = 0;
+        for (std::size_t i = 1; i < text.size();) {
+            while (i < text.size() && (text[i] == ' ' || text[i] == '\t' || text[i] == '\r'))
+                ++i;
+            if (i >= text.size() || text[i] == '#')
+                break;
+            const std::size_t tokenStart = i;
+            while (i < text.size() && text[i] != ' ' && text[i] != '\t' && text[i] != '\r')
+                ++i;
+            ++corners;
+            const std::string_view token = text.substr(tokenStart, i - tokenStart);
+            long long index = 0;
+            const auto slash = token.find('/');
+            const std::string digits(token.substr(0, slash));
+            try {
+                index = std::stoll(digits);
+            } catch (...) {
+                problem = "'" + std::string(token) + "' is not a vertex index";
+                line = number;
+                return true;
+            }
+            const long long count = static_cast<long long>(vertices);
+            if (index == 0 || index > count || -index > count) {
+                problem = "the face refers to vertex " + digits + ", but " +
+                          std::to_string(vertices) + " vertices are defined before it";
+                line = number;
+                return true;
+            }
+        }
+        if (corners < 3) {
+            problem = "a face needs at least three vertices, this one has " +
+                      std::to_string(corners) + (start >= bytes.size() ? " (the file ends there: is it cut short?)" : "");
+            line = number;
+            return true;
+        }
+    }
+    return false;
+}
+
 RawGeometry readWithAssimp(const std::string& path)
 {
     Assimp::Importer importer;
     configure(importer);
     const aiScene* scene = importer.ReadFile(path, importFlags);
-    return convertScene(scene, importer, lowerExtension(std::filesystem::path(path).extension().string()));
+    const auto extension = lowerExtension(std::filesystem::path(path).extension().string());
+    std::string bytes, error;
+    if (scene == nullptr && extension == ".obj")
+        readFile(path, bytes, error);
+    auto raw = convertScene(scene, importer, extension, bytes);
+    // Assimp names the file with its whole path; the diagnostic names it already.
+    const auto name = std::filesystem::path(path).filename().string();
+    for (auto at = raw.problem.find(path); at != std::string::npos; at = raw.problem.find(path, at + name.size()))
+        raw.problem.replace(at, path.size(), name);
+    return raw;
 }
 
 RawGeometry readWithAssimp(std::string_view bytes, std::string_view extension)
@@ -206,7 +291,7 @@ RawGeometry readWithAssimp(std::string_view bytes, std::string_view extension)
     configure(importer);
     const std::string hint = lowerExtension(extension.starts_with('.') ? extension.substr(1) : extension);
     const aiScene* scene = importer.ReadFileFromMemory(bytes.data(), bytes.size(), importFlags, hint.c_str());
-    return convertScene(scene, importer, "." + hint);
+    return convertScene(scene, importer, "." + hint, bytes);
 }
 
 bool assimpReads(std::string_view extension)

@@ -53,6 +53,10 @@ void onReadError(const SoError* error, void* data)
     text = std::regex_replace(text, prefix, "");
     while (!text.empty() && (text.back() == '\n' || text.back() == ' '))
         text.pop_back();
+    // Coin quotes ``like this''.
+    for (const char* quote : {"``", "''"})
+        for (auto at = text.find(quote); at != std::string::npos; at = text.find(quote))
+            text.replace(at, 2, "'");
     errors.first = text;
 }
 
@@ -238,6 +242,11 @@ RawGeometry readWithCoin(std::string_view bytes, const std::string& directory)
         out.problem = "the file is empty";
         return out;
     }
+    if (!(bytes.starts_with("#Inventor") || bytes.starts_with("#VRML"))) {
+        out.problem = "not an Open Inventor file: the first line must be a header such as '#Inventor V2.1 ascii'";
+        out.line = 1;
+        return out;
+    }
     const std::lock_guard lock(coinMutex());
     static std::once_flag initialised;
     std::call_once(initialised, [] { SoDB::init(); });
@@ -252,7 +261,7 @@ RawGeometry readWithCoin(std::string_view bytes, const std::string& directory)
     input.setBuffer(bytes.data(), bytes.size());
     SoSeparator* root = nullptr;
     if (!input.isValidBuffer())
-        errors.first = errors.first.empty() ? "not an Open Inventor or VRML file (the first line must be a header such as '#Inventor V2.1 ascii')" : errors.first;
+        errors.first = errors.first.empty() ? "Coin does not recognise its header" : errors.first;
     else
         root = SoDB::readAll(&input);
     SoReadError::setHandlerCallback(previous, previousData);

@@ -146,7 +146,7 @@ GeometryReadResult readGeometryFile(const std::filesystem::path& file)
         return result;
     }
     if (!std::filesystem::is_regular_file(file, code)) {
-        result.problem = "is not a file";
+        result.problem = std::filesystem::is_directory(file, code) ? "is a folder, not a file" : "is not a regular file";
         result.geometry = placeholderGeometry();
         return result;
     }
@@ -221,7 +221,7 @@ Diagnostic warningFor(const GeometryReadResult& result, const std::filesystem::p
             message += " of part " + quoted(origin.part);
         if (result.missing)
             message += " does not exist";
-        else if (result.problem.starts_with("is not") || result.problem.starts_with("cannot be opened"))
+        else if (result.problem.starts_with("is ") || result.problem.starts_with("cannot be opened"))
             message += " " + result.problem;
         else
             message += " cannot be read (" + name + (result.line > 0 ? ":" + std::to_string(result.line) : "") + ": " +
@@ -232,7 +232,7 @@ Diagnostic warningFor(const GeometryReadResult& result, const std::filesystem::p
     diagnostic.file = name;
     if (result.line > 0)
         diagnostic.location = {result.line, 1};
-    const bool verb = result.missing || result.problem.starts_with("is not") || result.problem.starts_with("cannot be opened");
+    const bool verb = result.missing || result.problem.starts_with("is ") || result.problem.starts_with("cannot be opened");
     diagnostic.message = (verb ? "the geometry file " + result.problem : "cannot read the geometry: " + result.problem) +
                          "; a placeholder box stands in for it";
     return diagnostic;

@@ -31,6 +31,9 @@ struct RawGeometry {
 RawGeometry readWithAssimp(const std::string& path);
 RawGeometry readWithAssimp(std::string_view bytes, std::string_view extension);
 bool assimpReads(std::string_view extension);
+// Looks for the first OBJ face with fewer than three corners or an index past the vertices
+// defined so far (what Assimp reports without a line); true and `problem` when found.
+bool checkObjFaces(std::string_view bytes, std::string& problem, std::uint32_t& line);
 std::vector<std::string> assimpExtensions();
 
 RawGeometry readWithCoin(std::string_view bytes, const std::string& directory);
