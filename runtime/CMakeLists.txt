@@ -15,6 +15,9 @@ add_library(somod_runtime
 add_library(somod::runtime ALIAS somod_runtime)
 # The articulated actor's skeleton, inverse kinematics and push action (issue 4; docs/ik.md).
 target_sources(somod_runtime PRIVATE
+  src/actor/humanoid.cpp
+  src/actor/ik.cpp
+  src/actor/pushaction.cpp
   src/actor/skeleton.cpp
 )
 target_include_directories(somod_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -98,3 +98,10 @@ somod_test(geometry_tests unit
   geometry/malformed_test.cpp
   geometry/templates_test.cpp
   LIBS somod::geometry)
+
+# The articulated actor's skeleton, IK solver and push action (issue 4; docs/ik.md).
+somod_test(actor_ik_tests unit
+  actor/ik_skeleton_test.cpp
+  actor/ik_solver_test.cpp
+  actor/pushaction_test.cpp
+  LIBS somod::runtime somod::formats)

@@ -172,4 +172,15 @@ void Skeleton::jacobian(const Frames& frames, int joint, const Eigen::Vector3d& 
     }
 }
 
+Eigen::Isometry3d HumanoidRoles::handAtRest()
+{
+    Eigen::Matrix3d axes;
+    axes.col(0) = -Eigen::Vector3d::UnitY();  // fingers down
+    axes.col(1) = Eigen::Vector3d::UnitZ();   // thumb forward
+    axes.col(2) = -Eigen::Vector3d::UnitX();  // x * y
+    Eigen::Isometry3d frame = Eigen::Isometry3d::Identity();
+    frame.linear() = axes;
+    return frame;
+}
+
 }  // namespace somod::runtime::actor

@@ -123,6 +123,14 @@ struct HumanoidRoles {
     std::array<int, 2> hip{-1, -1};
     std::array<int, 2> knee{-1, -1};
     std::array<int, 2> ankle{-1, -1};   // the foot's joint, kept planted in knee flexion
+    // The hand frame of the gestures' matrices in the wrist joint's frame. The convention
+    // (read off the templates' gestures): x toward the fingers, y toward the thumb, z = x * y,
+    // so the palm faces +z on the left hand and -z on the right. A skeleton whose joints are
+    // aligned with the actor (x left, y up, z forward) with the arms hanging at rest, thumbs
+    // forward, uses handAtRest().
+    std::array<Eigen::Isometry3d, 2> hand{Eigen::Isometry3d::Identity(), Eigen::Isometry3d::Identity()};
+
+    static Eigen::Isometry3d handAtRest();
 };
 
 }  // namespace somod::runtime::actor
