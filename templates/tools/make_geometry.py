@@ -215,7 +215,7 @@ def components():
     door_frame.box((-100, 0, -60), (0, 2150, 60), WALL)
     door_frame.box((900, 0, -60), (1000, 2150, 60), WALL)
     door_frame.box((0, 2050, -60), (900, 2150, 60), WALL)
-    door_leaf = Shape("door_leaf.iv: the leaf, hinged on the vertical through x = 0, z = 20")
+    door_leaf = Shape("door_leaf.iv: the leaf, hinged on the vertical through x = 0, z = 0")
     door_leaf.box((2, 2, -20), (898, 2046, 20), WOOD)
     door_leaf.cylinder((800, 1000, 45), 8, 120, "x", METAL)      # handle on the +z side
     door_leaf.cylinder((800, 1000, -45), 8, 120, "x", METAL)     # and on the -z side

@@ -17,8 +17,7 @@ std::vector<std::string> validateTemplate(const std::string& name, bool withFold
     return test::toStrings(validate(object, name + ".so", options));
 }
 
-// The appendix objects are valid. Without their geometry (which the thesis does not give),
-// the only warnings are the missing files and positions no plan uses.
+// The appendix objects are valid; the only warnings are positions no plan uses.
 TEST(Validator, TheAppendixObjectsAreValid)
 {
     EXPECT_EQ(validateTemplate("autodoor", false), std::vector<std::string>{});
@@ -29,9 +28,22 @@ TEST(Validator, TheAppendixObjectsAreValid)
                                         "lift.so:88:1: warning: position 'pos_enter_2' is not used by any behavior"}));
 }
 
+// The templates' part files exist since issue 6 (templates/tools/make_geometry.py).
+TEST(Validator, TheTemplatesGeometryFilesExist)
+{
+    for (const auto& name : test::appendixObjects)
+        EXPECT_EQ(validateTemplate(name, true), validateTemplate(name, false)) << name;
+}
+
+// In a folder without the part files, each part gets its warning.
 TEST(Validator, MissingGeometryIsAWarningPerPart)
 {
-    const auto diagnostics = validateTemplate("autodoor", true);
+    const auto object = test::readObject(test::templatePath("autodoor"));
+    ValidationOptions options;
+    options.objectFolder = std::filesystem::temp_directory_path() / "somod-validator-no-geometry";
+    std::filesystem::create_directories(options.objectFolder);
+    const auto diagnostics = test::toStrings(validate(object, "autodoor.so", options));
+    std::filesystem::remove_all(options.objectFolder);
     EXPECT_EQ(diagnostics, (std::vector<std::string>{
                                "autodoor.so:5:17: warning: the geometry file 'autodoor_main.iv' of part 'all' does not "
                                "exist; a placeholder box stands in for it",

@@ -99,5 +99,18 @@ Separator {
     EXPECT_GT(face.dot(normal), 0.0f);
 }
 
+// Without Units nodes an Inventor file is in millimetres; with them, in what they say.
+TEST(InventorFiles, UnitsNodesAreHonoured)
+{
+    const auto plain = readGeometryBytes("#Inventor V2.1 ascii\nSeparator { Cube { } }\n", ".iv");
+    const auto millimetres = readGeometryBytes("#Inventor V2.1 ascii\nSeparator { Units { units MILLIMETERS } Cube { } }\n", ".iv");
+    const auto metres = readGeometryBytes("#Inventor V2.1 ascii\nSeparator { Units { units METERS } Cube { } }\n", ".iv");
+    ASSERT_TRUE(plain.ok() && millimetres.ok() && metres.ok());
+    EXPECT_FLOAT_EQ(plain.geometry->bounds.sizes().x(), 2.0f);  // a default Cube is 2 wide
+    EXPECT_NEAR(millimetres.geometry->bounds.sizes().x(), 2.0f, 1e-4f);
+    EXPECT_NEAR(metres.geometry->bounds.sizes().x(), 2000.0f, 1e-2f);
+    EXPECT_EQ(metres.geometry->notes.at(0), "units: Open Inventor with Units nodes, relative to metres");
+}
+
 }  // namespace
 }  // namespace somod

@@ -3,9 +3,11 @@
 // gestures, so that the objects look as their interaction information says.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <map>
 
 #include "somod/common/smartobject.h"
+#include "somod/common/validator.h"
 #include "somod/formats/geometry.h"
 #include "testpaths.h"
 
@@ -264,6 +266,52 @@ TEST(LiftGeometry, ButtonsSitInTheWallsWhereTheGesturesReach)
         return std::find_if(parts.begin(), parts.end(), [&](const Part& p) { return p.name == name; }) - parts.begin();
     };
     EXPECT_EQ(lift.geometries[std::size_t(index("button1"))].get(), lift.geometries[std::size_t(index("button2"))].get());
+}
+
+// The component templates for the template loader: valid objects with no warning at all, their
+// geometry read without placeholder, their hands on their parts.
+class ComponentTemplate : public testing::TestWithParam<std::string> {};
+
+TEST_P(ComponentTemplate, IsValidAndHasItsGeometry)
+{
+    const auto file = test::sourceDir() / "templates" / "components" / GetParam() / (GetParam() + ".so");
+    const auto object = test::readObject(file);
+    ValidationOptions options;
+    options.objectFolder = file.parent_path();
+    EXPECT_EQ(test::toStrings(validate(object, file.filename().string(), options)), std::vector<std::string>{});
+    GeometryLibrary library;
+    std::vector<Diagnostic> diagnostics;
+    std::map<std::string, Eigen::AlignedBox3f> bounds;
+    for (const auto& part : object.parts) {
+        const auto geometry = library.loadPart(part, file, diagnostics);
+        EXPECT_FALSE(geometry->placeholder) << part.name;
+        for (const auto& mesh : geometry->meshes)
+            EXPECT_TRUE(mesh.starVertex) << part.name;
+        bounds[part.name] = transformed(geometry->bounds, columnForm(part.matrix));
+    }
+    EXPECT_TRUE(diagnostics.empty()) << testing::PrintToString(test::toStrings(diagnostics));
+    for (const auto& gesture : object.gestures)
+        EXPECT_LE(bounds.at(gesture.part).exteriorDistance(handOf(gesture)), onTheHandle) << gesture.name;
+    // Users stand clear of every part.
+    for (const auto& position : object.positions)
+        for (const auto& [part, box] : bounds)
+            EXPECT_GT(box.exteriorDistance(point(position.point)), 100.0f) << position.name << " and " << part;
+}
+
+INSTANTIATE_TEST_SUITE_P(Components, ComponentTemplate, testing::Values("door", "drawer", "button"));
+
+TEST(ComponentGeometry, DoorSwingsAboutItsHingeEdgeTowardsTheFront)
+{
+    const auto file = test::sourceDir() / "templates" / "components" / "door" / "door.so";
+    const auto object = test::readObject(file);
+    GeometryLibrary library;
+    std::vector<Diagnostic> diagnostics;
+    const auto leaf = library.loadPart(object.parts.at(1), file, diagnostics)->bounds;
+    const auto& swing = object.actions.at(0);
+    EXPECT_NEAR(float(swing.center[0]), leaf.min().x(), 3.0f);
+    // Turning the leaf's free edge (x = 898, z = 0) by the action's angle about +y moves it to +z.
+    const float angle = float(swing.angle);
+    EXPECT_GT(-leaf.max().x() * std::sin(angle), 800.0f);
 }
 
 }  // namespace

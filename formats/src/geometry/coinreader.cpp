@@ -5,6 +5,8 @@
 #include <Inventor/SoPath.h>
 #include <Inventor/SoPrimitiveVertex.h>
 #include <Inventor/actions/SoCallbackAction.h>
+#include <Inventor/actions/SoSearchAction.h>
+#include <Inventor/nodes/SoUnits.h>
 #include <Inventor/errors/SoReadError.h>
 #include <Inventor/nodes/SoSeparator.h>
 #include <Inventor/nodes/SoShape.h>
@@ -142,6 +144,7 @@ struct Collector {
     Eigen::Matrix4f model = Eigen::Matrix4f::Identity();
     Eigen::Matrix3f normalMatrix = Eigen::Matrix3f::Identity();
     bool haveModel = false;
+    float millimetresPerUnit = 1.0f;
 };
 
 std::size_t meshFor(Collector& collector, SoCallbackAction* action, int materialIndex)
@@ -187,6 +190,7 @@ void onTriangle(void* data, SoCallbackAction* action, const SoPrimitiveVertex* v
         for (int r = 0; r < 4; ++r)
             for (int c = 0; c < 4; ++c)
                 collector.model(c, r) = model[r][c];  // Inventor's matrices are row-vector: transpose
+        collector.model.topRows<3>() *= collector.millimetresPerUnit;
         collector.normalMatrix = collector.model.topLeftCorner<3, 3>().inverse().transpose();
     }
     const SoPrimitiveVertex* corners[3] = {v1, v2, v3};
@@ -272,6 +276,16 @@ RawGeometry readWithCoin(std::string_view bytes, const std::string& directory)
     }
     root->ref();
     Collector collector;
+    // A file without Units nodes is in millimetres (the original somod's part files); Coin takes
+    // Units nodes relative to Inventor's default, metres, so a file with them comes out in metres.
+    SoSearchAction search;
+    search.setType(SoUnits::getClassTypeId());
+    search.setInterest(SoSearchAction::FIRST);
+    search.apply(root);
+    if (search.getPath() != nullptr) {
+        collector.millimetresPerUnit = 1000.0f;
+        out.notes[0] = "units: Open Inventor with Units nodes, relative to metres";
+    }
     {
         SoCallbackAction action;
         action.addTriangleCallback(SoShape::getClassTypeId(), onTriangle, &collector);
