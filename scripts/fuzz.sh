@@ -25,3 +25,4 @@ dict="" run fuzz_json_reader json tests/golden/*.json tests/malformed/json/*.jso
 dict="" run fuzz_mesh_builder mesh tests/fuzz/mesh/*.bin
 dict="" run fuzz_scenario_reader scenario tests/scenarios/*.json
 dict="$PWD/tests/fuzz/bvh.dict" run fuzz_bvh_reader bvh resources/actors/*.bvh
+dict="" run fuzz_geometry geometry tests/fuzz/geometry/*.bin

@@ -94,6 +94,25 @@ TEST_F(MalformedGeometry, GltfWithAMeshButNoTriangles)
               "none; a placeholder box stands in for it");
 }
 
+// Assimp 5.2 would never return on this one (fuzz_geometry found it).
+TEST_F(MalformedGeometry, PlyHeaderWithoutEnd)
+{
+    EXPECT_EQ(warning("open.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nend_head0 0\n1 0 2\n"),
+              "open.ply:1:1: warning: cannot read the geometry: the PLY header has no 'end_header' line (in its first 64 "
+              "KiB); a placeholder box stands in for it");
+}
+
+// Assimp's PLY reader makes an empty face of this, on which Debian's Assimp would abort the
+// program in its triangulation (fuzz_geometry found it).
+TEST_F(MalformedGeometry, PlyFaceListBeyondItsHeader)
+{
+    EXPECT_EQ(warning("faces.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
+                                   "propert fyloat z\nelement face 2\nproperty list uchar int vertex_indices\n"
+                                   "end_header\n0 0 0\n1 0 2\n0 1 0\n3 0 1 2\n"),
+              "faces.ply:1:1: warning: cannot read the geometry: face 1 of mesh 0 has no vertices (the reader met "
+              "something it could not make sense of); a placeholder box stands in for it");
+}
+
 TEST_F(MalformedGeometry, BadInventorNodeNamesItsLine)
 {
     EXPECT_EQ(warning("bad.iv", "#Inventor V2.1 ascii\nSeparator {\n  Cube { width 2 }\n  Foo { }\n}\n"),

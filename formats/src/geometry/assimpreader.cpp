@@ -8,6 +8,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cctype>
+#include <fstream>
 #include <optional>
 #include <sstream>
 
@@ -20,7 +21,45 @@ namespace {
 
 constexpr unsigned importFlags = aiProcess_Triangulate | aiProcess_SortByPType | aiProcess_GenSmoothNormals |
                                  aiProcess_JoinIdenticalVertices | aiProcess_FindDegenerates |
-                                 aiProcess_RemoveComponent | aiProcess_ValidateDataStructure;
+                                 aiProcess_RemoveComponent;
+
+// Debian's Assimp aborts the program on an internal assertion when a post-processing step meets
+// data its reader got wrong (a PLY face past the vertices, found by fuzz_geometry), so the
+// scene is validated on its own first and post-processed only when it is sound.
+// Some readers (PLY) leave faces without vertices and label a mesh's primitive types wrongly on
+// malformed files, which trips Triangulate's assertion: such a scene is refused, and the labels
+// are worked out again from the faces.
+const aiScene* postProcessed(Assimp::Importer& importer, const aiScene* scene, std::string& refusal)
+{
+    if (scene == nullptr)
+        return nullptr;
+    auto& editable = const_cast<aiScene&>(*scene);  // the importer's own scene, not const underneath
+    for (unsigned m = 0; m < editable.mNumMeshes; ++m) {
+        aiMesh* mesh = editable.mMeshes[m];
+        if (mesh == nullptr)
+            continue;
+        unsigned types = 0;
+        for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
+            const aiFace& face = mesh->mFaces[f];
+            if (face.mNumIndices == 0 || face.mIndices == nullptr) {
+                refusal = "face " + std::to_string(f) + " of mesh " + std::to_string(m) +
+                          " has no vertices (the reader met something it could not make sense of)";
+                return nullptr;
+            }
+            for (unsigned i = 0; i < face.mNumIndices; ++i)
+                if (face.mIndices[i] >= mesh->mNumVertices) {
+                    refusal = "face " + std::to_string(f) + " of mesh " + std::to_string(m) + " refers to vertex " +
+                              std::to_string(face.mIndices[i]) + ", but there are " + std::to_string(mesh->mNumVertices);
+                    return nullptr;
+                }
+            const unsigned n = face.mNumIndices;
+            types |= n == 1 ? aiPrimitiveType_POINT : n == 2 ? aiPrimitiveType_LINE : n == 3 ? aiPrimitiveType_TRIANGLE
+                                                                                             : aiPrimitiveType_POLYGON;
+        }
+        mesh->mPrimitiveTypes = types;
+    }
+    return importer.ApplyPostProcessing(importFlags);
+}
 
 void configure(Assimp::Importer& importer)
 {
@@ -178,10 +217,14 @@ std::string explain(const std::string& error, const std::string& extension)
 }
 
 RawGeometry convertScene(const aiScene* scene, const Assimp::Importer& importer, const std::string& extension,
-                         std::string_view bytes)
+                         std::string_view bytes, const std::string& refusal)
 {
     RawGeometry out;
     out.reader = "assimp";
+    if (scene == nullptr && !refusal.empty()) {
+        out.problem = refusal;
+        return out;
+    }
     if (scene == nullptr) {
         // Assimp rarely says where; for OBJ, our own look at the faces finds the line.
         if (extension == ".obj" && checkObjFaces(bytes, out.problem, out.line))
@@ -206,6 +249,34 @@ std::string lowerExtension(std::string_view extension)
     std::string lower(extension);
     std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
     return lower;
+}
+
+// Assimp 5.2's PLY reader never returns on a header without its end_header line (found by
+// fuzz_geometry), so such a file does not reach it. Headers are short: the first 64 KiB decide.
+constexpr std::size_t headLength = 64 * 1024;
+
+bool refusedBeforeAssimp(std::string_view head, RawGeometry& out)
+{
+    out.reader = "assimp";
+    if (!head.starts_with("ply"))
+        return false;
+    head = head.substr(0, headLength);
+    for (std::size_t at = head.find("\nend_header"); at != std::string_view::npos; at = head.find("\nend_header", at + 1)) {
+        const auto rest = head.substr(at + 11);
+        if (rest.starts_with("\n") || rest.starts_with("\r\n"))
+            return false;
+    }
+    out.problem = "the PLY header has no 'end_header' line (in its first 64 KiB)";
+    return true;
+}
+
+std::string headOf(const std::string& path)
+{
+    std::ifstream in(path, std::ios::binary);
+    std::string head(headLength, '\0');
+    in.read(head.data(), static_cast<std::streamsize>(head.size()));
+    head.resize(static_cast<std::size_t>(std::max<std::streamsize>(in.gcount(), 0)));
+    return head;
 }
 
 }  // namespace
@@ -270,14 +341,18 @@ bool checkObjFaces(std::string_view bytes, std::string& problem, std::uint32_t& 
 
 RawGeometry readWithAssimp(const std::string& path)
 {
+    RawGeometry refused;
+    if (refusedBeforeAssimp(headOf(path), refused))
+        return refused;
     Assimp::Importer importer;
     configure(importer);
-    const aiScene* scene = importer.ReadFile(path, importFlags);
+    std::string refusal;
+    const aiScene* scene = postProcessed(importer, importer.ReadFile(path, aiProcess_ValidateDataStructure), refusal);
     const auto extension = lowerExtension(std::filesystem::path(path).extension().string());
     std::string bytes, error;
     if (scene == nullptr && extension == ".obj")
         readFile(path, bytes, error);
-    auto raw = convertScene(scene, importer, extension, bytes);
+    auto raw = convertScene(scene, importer, extension, bytes, refusal);
     // Assimp names the file with its whole path; the diagnostic names it already.
     const auto name = std::filesystem::path(path).filename().string();
     for (auto at = raw.problem.find(path); at != std::string::npos; at = raw.problem.find(path, at + name.size()))
@@ -287,11 +362,17 @@ RawGeometry readWithAssimp(const std::string& path)
 
 RawGeometry readWithAssimp(std::string_view bytes, std::string_view extension)
 {
+    RawGeometry refused;
+    if (refusedBeforeAssimp(bytes, refused))
+        return refused;
     Assimp::Importer importer;
     configure(importer);
     const std::string hint = lowerExtension(extension.starts_with('.') ? extension.substr(1) : extension);
-    const aiScene* scene = importer.ReadFileFromMemory(bytes.data(), bytes.size(), importFlags, hint.c_str());
-    return convertScene(scene, importer, "." + hint, bytes);
+    std::string refusal;
+    const aiScene* scene = postProcessed(
+        importer, importer.ReadFileFromMemory(bytes.data(), bytes.size(), aiProcess_ValidateDataStructure, hint.c_str()),
+        refusal);
+    return convertScene(scene, importer, "." + hint, bytes, refusal);
 }
 
 bool assimpReads(std::string_view extension)
