@@ -25,3 +25,16 @@ target_link_libraries(somod_runtime PUBLIC somod::formats Eigen3::Eigen
                       PRIVATE nlohmann_json::nlohmann_json somod::options)
 
 add_subdirectory(sotool)
+
+# The test actor (issue 4; docs/actor.md): the body from a BVH and its joint mapping, the walk,
+# hand shapes, the resources folder, the articulated actor.
+target_sources(somod_runtime PRIVATE
+  src/actor/articulatedactor.cpp
+  src/actor/bvhskeleton.cpp
+  src/actor/hand.cpp
+  src/jsonfields.cpp
+  src/actor/mapping.cpp
+  src/actor/resources.cpp
+  src/actor/walkcycle.cpp
+)
+target_compile_definitions(somod_runtime PRIVATE SOMOD_RESOURCE_DIR="${PROJECT_SOURCE_DIR}/resources")

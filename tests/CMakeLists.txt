@@ -86,7 +86,10 @@ add_dependencies(mesh_command_tests sotool)
 
 # The test actor (issue 4): BVH reader, joint mapping and skeleton, resources, walking, the articulated actor.
 somod_test(actor_tests unit
+  actor/body_test.cpp
   actor/bvh_test.cpp
+  actor/scenarios_test.cpp
+  actor/walk_test.cpp
   LIBS somod::runtime nlohmann_json::nlohmann_json)
 
 # Geometry import (issue 6): Assimp and Coin files written here and made by others, the library's

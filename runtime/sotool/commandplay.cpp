@@ -13,6 +13,7 @@ int play(const Arguments& args)
     std::string tracePath;
     std::optional<std::int64_t> frames;
     bool trust = false;
+    auto actors = runtime::ScenarioPlayer::Actors::Kinematic;
     for (std::size_t i = 0; i < args.size(); ++i) {
         const auto& arg = args[i];
         const auto value = [&]() -> std::optional<std::string> {
@@ -34,8 +35,10 @@ int play(const Arguments& args)
             frames = n;
         } else if (arg == "--actor") {
             const auto kind = value();
-            if (!kind || *kind != "kinematic")
-                return usageError("play: --actor takes 'kinematic' (the articulated actor comes with a later issue)");
+            if (!kind || (*kind != "kinematic" && *kind != "articulated"))
+                return usageError("play: --actor takes 'kinematic' or 'articulated'");
+            actors = *kind == "articulated" ? runtime::ScenarioPlayer::Actors::Articulated
+                                            : runtime::ScenarioPlayer::Actors::Kinematic;
         } else if (arg == "--trust") {
             trust = true;
         } else if (arg.starts_with("--")) {
@@ -71,6 +74,7 @@ int play(const Arguments& args)
     options.trace = trace.get();
     options.trustPython = trust;
     runtime::ScenarioPlayer player(std::move(*scenario), options);
+    player.useActors(actors);
     const bool loaded = player.load(sink);
     print(std::cerr, sink.take());
     if (!loaded)

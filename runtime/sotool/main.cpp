@@ -16,7 +16,7 @@ constexpr std::string_view help = R"(sotool: check, convert and inspect smart ob
       the features of an object, counted and named
   sotool interactions FILE [--set VAR=VALUE]... [--all] [--json]
       the user-selectable behaviors available in the given state
-  sotool play SCENARIO.json [--trace FILE.jsonl] [--frames N] [--actor kinematic] [--trust]
+  sotool play SCENARIO.json [--trace FILE.jsonl] [--frames N] [--actor kinematic|articulated] [--trust]
       play a scenario and print its final state as JSON
   sotool mesh-stats FILE [--json]
       a mesh file read with Assimp: counts, mean degree, bytes per triangle of each structure

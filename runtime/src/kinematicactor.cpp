@@ -3,45 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "somod/runtime/actor/walkpath.h"
+
 namespace somod::runtime {
-namespace {
-
-constexpr double pi = 3.14159265358979323846;
-
-double wrapAngle(double angle)
-{
-    while (angle > pi)
-        angle -= 2 * pi;
-    while (angle < -pi)
-        angle += 2 * pi;
-    return angle;
-}
-
-Vector hermite(const Vector& p0, const Vector& m0, const Vector& p1, const Vector& m1, double u)
-{
-    const double u2 = u * u, u3 = u2 * u;
-    return (2 * u3 - 3 * u2 + 1) * p0 + (u3 - 2 * u2 + u) * m0 + (-2 * u3 + 3 * u2) * p1 + (u3 - u2) * m1;
-}
-
-Vector hermiteTangent(const Vector& p0, const Vector& m0, const Vector& p1, const Vector& m1, double u)
-{
-    const double u2 = u * u;
-    return (6 * u2 - 6 * u) * p0 + (3 * u2 - 4 * u + 1) * m0 + (-6 * u2 + 6 * u) * p1 + (3 * u2 - 2 * u) * m1;
-}
-
-// Turns `yaw` towards `goal` by at most `step`; returns true when it got there.
-bool turnTowards(double& yaw, double goal, double step)
-{
-    const double difference = wrapAngle(goal - yaw);
-    if (std::fabs(difference) <= step) {
-        yaw = goal;
-        return true;
-    }
-    yaw = wrapAngle(yaw + std::copysign(step, difference));
-    return false;
-}
-
-}  // namespace
 
 KinematicActor::KinematicActor(std::string name, const Vector& position, double yaw, KinematicActorOptions options)
     : SmartObjUser(std::move(name)), options_(options), yaw_(yaw), position_(position)
@@ -100,7 +64,7 @@ void KinematicActor::goTo(const Target& target, World&)
     }
     // Far off the heading, turn first, so that the path does not swing behind the actor.
     pathYaw_ = yawOf(travel, yaw_);
-    activity_ = std::fabs(wrapAngle(pathYaw_ - yaw_)) > pi / 3 ? Activity::TurnToPath : Activity::Walking;
+    activity_ = std::fabs(wrapAngle(pathYaw_ - yaw_)) > walkPi / 3 ? Activity::TurnToPath : Activity::Walking;
     if (activity_ == Activity::Walking)
         startWalking();
 }

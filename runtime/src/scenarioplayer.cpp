@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "somod/formats/fileio.h"
+#include "somod/runtime/actor/articulatedactor.h"
 #include "somod/runtime/kinematicactor.h"
 #include "somod/runtime/scenario.h"
 
@@ -37,6 +38,12 @@ ScenarioPlayer::ScenarioPlayer(Scenario scenario, SceneOptions options)
 {
     options_.framesPerSecond = scenario_.framesPerSecond;
     options_.trustPython = options_.trustPython || scenario_.trustPython;
+}
+
+void ScenarioPlayer::useActors(Actors kind, std::filesystem::path resources)
+{
+    actors_ = kind;
+    resources_ = resources.empty() ? actor::defaultResourceFolder() : std::move(resources);
 }
 
 bool ScenarioPlayer::load(DiagnosticSink& sink)
@@ -74,7 +81,29 @@ bool ScenarioPlayer::load(DiagnosticSink& sink)
     }
     if (!ok)
         return false;
+    std::shared_ptr<const ActorKit> kit;
+    if (actors_ == Actors::Articulated && !scenario_.actors.empty()) {
+        // The body must load; a hand shape or an action file that does not is left out, with a warning.
+        std::vector<Diagnostic> diagnostics;
+        kit = ActorKit::load(resources_, diagnostics);
+        for (auto& diagnostic : diagnostics) {
+            if (kit)
+                diagnostic.severity = Severity::Warning;
+            sink.add(std::move(diagnostic));
+        }
+        if (!kit) {
+            sink.error({}, "the articulated actor cannot be loaded from " + resources_.string());
+            return false;
+        }
+    }
     for (const auto& actor : scenario_.actors) {
+        if (kit) {
+            ArticulatedActorOptions articulated;
+            articulated.speed = actor.speed;
+            users_.push_back(scene_->addUser(std::make_unique<ArticulatedActor>(
+                actor.name, actor.position, actor.yaw / degreesPerRadian, kit, articulated)));
+            continue;
+        }
         KinematicActorOptions kinematic;
         kinematic.speed = actor.speed;
         users_.push_back(scene_->addUser(std::make_unique<KinematicActor>(

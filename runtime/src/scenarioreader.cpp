@@ -5,6 +5,7 @@
 #include "somod/formats/fileio.h"
 #include "somod/formats/jsondocument.h"
 #include "somod/runtime/scenario.h"
+#include "jsonfields.h"
 
 namespace somod::runtime {
 namespace {
@@ -17,7 +18,7 @@ using json::noNode;
 // Reads the members of a scenario's objects with plain-word errors at their place.
 class ScenarioReader {
 public:
-    ScenarioReader(const Document& document, DiagnosticSink& sink) : d_(document), sink_(sink) {}
+    ScenarioReader(const Document& document, DiagnosticSink& sink) : d_(document), sink_(sink), f_(document, sink) {}
 
     std::optional<Scenario> read(const std::filesystem::path& file);
 
@@ -33,50 +34,22 @@ private:
 
     const Document& d_;
     DiagnosticSink& sink_;
+    detail::JsonFields f_;
 };
 
 void ScenarioReader::known(NodeId object, std::string_view what, std::initializer_list<std::string_view> keys)
 {
-    for (auto child = d_[object].first; child != noNode; child = d_[child].next) {
-        const auto key = d_.key(d_[child]);
-        if (std::find(keys.begin(), keys.end(), key) != keys.end())
-            continue;
-        std::string list;
-        for (const auto k : keys)
-            list += (list.empty() ? "" : ", ") + std::string(k);
-        sink_.error(d_[child].keyLocation, "unknown key '" + std::string(key) + "' in " + std::string(what) +
-                                               "; expected " + list);
-    }
+    f_.known(object, what, keys);
 }
 
 NodeId ScenarioReader::require(NodeId object, std::string_view key, std::string_view what)
 {
-    const auto node = d_.member(object, key);
-    if (node == noNode)
-        error(object, std::string(what) + " needs \"" + std::string(key) + "\"");
-    return node;
+    return f_.require(object, key, what);
 }
 
-bool ScenarioReader::string(NodeId node, std::string& out, std::string_view what)
-{
-    if (d_[node].kind != NodeKind::String || d_.text(d_[node]).empty()) {
-        error(node, std::string(what) + " must be a non-empty string, found " + json::describe(d_, node));
-        return false;
-    }
-    out = d_.text(d_[node]);
-    return true;
-}
+bool ScenarioReader::string(NodeId node, std::string& out, std::string_view what) { return f_.string(node, out, what); }
 
-bool ScenarioReader::number(NodeId node, double& out, std::string_view what)
-{
-    const auto parsed = d_[node].kind == NodeKind::Number ? parseNumber(d_.text(d_[node])) : ParsedNumber{};
-    if (!parsed.ok()) {
-        error(node, std::string(what) + " must be a finite number, found " + json::describe(d_, node));
-        return false;
-    }
-    out = parsed.value;
-    return true;
-}
+bool ScenarioReader::number(NodeId node, double& out, std::string_view what) { return f_.number(node, out, what); }
 
 bool ScenarioReader::integer(NodeId node, std::int64_t& out, std::string_view what, std::int64_t minimum)
 {

@@ -132,8 +132,7 @@ TEST_F(Play, UnusableCallsExitWithTwo)
         {"play --frames 10x door.json", "play: --frames needs a positive whole number"},
         {"play door.json --frames", "play: --frames needs a positive whole number"},
         {"play door.json --trace", "play: --trace needs a file"},
-        {"play --actor articulated door.json",
-         "play: --actor takes 'kinematic' (the articulated actor comes with a later issue)"},
+        {"play --actor puppet door.json", "play: --actor takes 'kinematic' or 'articulated'"},
         {"play door.json door.json", "play takes one scenario file"},
     };
     for (const auto& [arguments, message] : calls) {
@@ -143,6 +142,7 @@ TEST_F(Play, UnusableCallsExitWithTwo)
         EXPECT_EQ(result.err, "sotool: " + message + "\n(sotool --help lists the commands)\n") << arguments;
     }
     EXPECT_EQ(run("play --actor kinematic door.json").exit, 0);
+    EXPECT_EQ(run("play --actor articulated door.json").exit, 0);
 }
 
 TEST_F(Play, FramesStopsEarlyAndShowsUnfinishedRequestsRunning)

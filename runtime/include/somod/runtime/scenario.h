@@ -60,6 +60,12 @@ class ScenarioPlayer {
 public:
     ScenarioPlayer(Scenario scenario, SceneOptions options);
 
+    // Which actor plays the scenario's actors: the kinematic one (no skeleton, exact hands) or
+    // the articulated test actor of issue 4, with its resources folder (hands/, actions/,
+    // actors/). Call before load().
+    enum class Actors { Kinematic, Articulated };
+    void useActors(Actors kind, std::filesystem::path resources = {});
+
     // False, with diagnostics, when an object cannot be loaded or a request names an
     // interaction its object does not offer.
     bool load(DiagnosticSink& sink);
@@ -80,6 +86,8 @@ private:
     std::vector<std::uint32_t> instances_;  // by scenario object
     std::vector<std::uint32_t> users_;      // by scenario actor
     std::vector<std::uint32_t> issued_;     // scene request of each scenario request, or none
+    Actors actors_ = Actors::Kinematic;
+    std::filesystem::path resources_;
 };
 
 }  // namespace somod::runtime

@@ -1,0 +1,110 @@
+#pragma once
+
+// The articulated test actor (issue 4, docs/actor.md): the user of smart objects that `sotool
+// play --actor articulated` puts in a scene. It goes where the kinematic actor goes and when
+// (the same path, speed and turns: walkpath.h), with its skeleton walking the BVH cycle in step
+// with the distance covered; a gesture is the push action (pushaction.h) with the look and
+// hand actions beside it, and the reach_end it reports carries the hand's remaining error.
+
+#include <array>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "somod/runtime/actor/bvhskeleton.h"
+#include "somod/runtime/actor/ik.h"
+#include "somod/runtime/actor/pushaction.h"
+#include "somod/runtime/actor/resources.h"
+#include "somod/runtime/actor/walkcycle.h"
+#include "somod/runtime/actor/walkpath.h"
+#include "somod/runtime/user.h"
+
+namespace somod::runtime {
+
+// What every articulated actor of a scene shares, loaded once: the body, its walk cycle and
+// the resources (hand shapes, action algorithms).
+struct ActorKit {
+    std::shared_ptr<const actor::ActorModel> model;
+    actor::WalkCycle cycle;
+    actor::ActorResources resources;
+
+    // resources/actors/walkfwd.mapping.json and the hands/ and actions/ folders of `folder`.
+    static std::shared_ptr<const ActorKit> load(const std::filesystem::path& folder, std::vector<Diagnostic>& diagnostics);
+};
+
+struct ArticulatedActorOptions {
+    double speed = 1200;                      // mm per second, as the kinematic actor
+    double turnRate = 3.14159265358979;       // radians per second, turning in place
+    double blendSeconds = 0.3;                // from one posture source to the next
+};
+
+class ArticulatedActor final : public SmartObjUser {
+public:
+    ArticulatedActor(std::string name, const Vector& position, double yaw, std::shared_ptr<const ActorKit> kit,
+                     ArticulatedActorOptions options = {});
+
+    Vector position() const override { return position_; }
+    double yaw() const override { return yaw_; }
+    void goTo(const Target& target, World& world) override;
+    void doGesture(const GestureTask& task, World& world) override;
+    void update(World& world, double seconds) override;
+
+    // The skeleton's posture now (world), and the gestures' hand frame of a side (0 left).
+    const actor::Pose& pose() const { return pose_; }
+    const actor::Skeleton& skeleton() const { return kit_->model->body.skeleton; }
+    Eigen::Isometry3d handFrame(int side) const;
+    bool following() const { return following_; }
+    bool walking() const { return activity_ == Activity::Walking; }
+    // Whether the posture is still going over from the last source (standing, walking, a gesture).
+    bool blending() const { return blend_ > 0; }
+    // The distance walked since the actor was made (the walk cycle's clock).
+    double distanceWalked() const { return distance_; }
+    const actor::PushAction& push() const { return push_; }
+
+private:
+    enum class Activity : std::uint8_t { Idle, TurnToPath, Walking, TurnToTarget, Reaching };
+    static constexpr std::size_t samples = 24;
+
+    void setPose(const Vector& position, double yaw) override;
+    void startWalking();
+    void walk(double distance);
+    void arrive();
+    void stopGesture();
+    // The posture this frame from what the actor does, blended from the last source's.
+    void pose(World& world, double seconds);
+    void startBlend();
+
+    std::shared_ptr<const ActorKit> kit_;
+    ArticulatedActorOptions options_;
+    Vector position_;
+    double yaw_;
+    Activity activity_ = Activity::Idle;
+    Target target_;
+    WalkPath<samples> path_;
+    double walked_ = 0;
+    std::size_t upper_ = 0;
+    double pathYaw_ = 0;
+    double distance_ = 0;
+    // The gesture.
+    actor::PushAction push_;
+    GestureTask gesture_;
+    bool gesturing_ = false;   // the push action drives the arm (reaching or holding)
+    bool following_ = false;
+    bool reached_ = false;
+    int handSide_ = 1;
+    const actor::HandShape* shape_ = nullptr;
+    Eigen::VectorXd fingersFrom_;
+    // Walking: the toe of a foot that is down stays where it went down (leg IK), also on a
+    // curve, where the body turns over it.
+    void plantFeet();
+    std::array<actor::IkSolver, 2> legs_;
+    std::array<std::optional<Eigen::Vector3d>, 2> planted_;
+    // The posture, and the one blended from (relative to the placement).
+    actor::Pose pose_;
+    Eigen::Isometry3d blendRoot_ = Eigen::Isometry3d::Identity();
+    Eigen::VectorXd blendAngles_;
+    double blend_ = 0;  // the weight of the blended-from posture, down to 0
+};
+
+}  // namespace somod::runtime
