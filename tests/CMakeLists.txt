@@ -100,23 +100,7 @@ somod_test(geometry_tests unit
   geometry/library_test.cpp
   geometry/malformed_test.cpp
   geometry/templates_test.cpp
-  LIBS somod::geometry)
-
-# The articulated actor's skeleton, IK solver and push action (issue 4; docs/ik.md).
-somod_test(actor_ik_tests unit
-  actor/ik_skeleton_test.cpp
-  actor/ik_solver_test.cpp
-  actor/pushaction_test.cpp
-  LIBS somod::runtime somod::formats)
-
-# Geometry import (issue 6): Assimp and Coin files written here and made by others, the library's
-# cache and placeholders, malformed files, and the templates' own part files.
-somod_test(geometry_tests unit
-  geometry/import_test.cpp
-  geometry/inventor_test.cpp
-  geometry/library_test.cpp
-  geometry/malformed_test.cpp
-  geometry/templates_test.cpp
+  geometry/sanitizer_suppressions.cpp
   LIBS somod::geometry)
 # The committed template geometry is what templates/tools/make_geometry.py writes.
 find_program(SOMOD_GEOMETRY_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
@@ -125,3 +109,10 @@ if(SOMOD_GEOMETRY_PYTHON)
            COMMAND ${SOMOD_GEOMETRY_PYTHON} ${PROJECT_SOURCE_DIR}/templates/tools/make_geometry.py --check)
   set_tests_properties(TemplateGeometry.GeneratorWritesTheCommittedFiles PROPERTIES LABELS unit)
 endif()
+
+# The articulated actor's skeleton, IK solver and push action (issue 4; docs/ik.md).
+somod_test(actor_ik_tests unit
+  actor/ik_skeleton_test.cpp
+  actor/ik_solver_test.cpp
+  actor/pushaction_test.cpp
+  LIBS somod::runtime somod::formats)

@@ -22,8 +22,8 @@ add_executable(fuzz_bvh_reader fuzz_bvh_reader.cpp)
 target_link_libraries(fuzz_bvh_reader PRIVATE somod::formats somod::options)
 target_link_options(fuzz_bvh_reader PRIVATE -fsanitize=fuzzer)
 
-# Geometry import (issue 6): Assimp's text readers (OBJ, OFF, PLY, STL), our OBJ check, and the
-# conversion through the star-vertex mesh to render buffers.
+# Geometry import (issue 6): Assimp's text readers (OBJ, OFF, PLY, STL), Coin's Inventor reader,
+# our checks, and the conversion through the star-vertex mesh to render buffers.
 add_executable(fuzz_geometry fuzz_geometry.cpp)
 target_link_libraries(fuzz_geometry PRIVATE somod::geometry somod::options)
 target_link_options(fuzz_geometry PRIVATE -fsanitize=fuzzer)

@@ -1,6 +1,6 @@
-// Geometry import on any bytes: through Assimp's readers of a few text formats (by the first
-// byte: OBJ, OFF, PLY, STL), our OBJ face check, the conversion to the star-vertex mesh and
-// render buffers, and the library's placeholder path. Either the geometry holds together
+// Geometry import on any bytes: through Assimp's readers of a few text formats or Coin's
+// Inventor reader (by the first byte: OBJ, OFF, PLY, STL, IV), our checks, the conversion to
+// the star-vertex mesh and render buffers, and the library's placeholder path. Either the geometry holds together
 // (indices in range, one normal per vertex, bounds around every position) or the placeholder
 // comes with a reason; never a crash or a hang.
 #include <cstdint>
@@ -9,14 +9,15 @@
 
 #include "somod/formats/geometryreader.h"
 
-// Assimp 5.2 (Debian's) leaks what its STL reader allocated when it throws on a malformed file;
-// that is Assimp's, not ours, so leaks allocated inside libassimp are not reported. Everything
-// else (crashes, overflows, our own leaks) still is.
-extern "C" const char* __lsan_default_suppressions() { return "leak:libassimp.so\n"; }
+// Assimp 5.2 (Debian's) leaks what its STL reader allocated when it throws on a malformed file,
+// and Coin keeps field instances of its type system for good; those are theirs, not ours, so
+// leaks allocated inside libassimp and libCoin are not reported. Everything else (crashes,
+// overflows, our own leaks) still is.
+extern "C" const char* __lsan_default_suppressions() { return "leak:libassimp.so\nleak:libCoin.so\n"; }
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
 {
-    static constexpr std::string_view extensions[] = {".obj", ".off", ".ply", ".stl"};
+    static constexpr std::string_view extensions[] = {".obj", ".off", ".ply", ".stl", ".iv"};
     if (size == 0)
         return 0;
     const auto extension = extensions[data[0] % std::size(extensions)];

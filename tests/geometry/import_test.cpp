@@ -172,6 +172,7 @@ TEST_F(GeometryImport, BytesInMemoryReadLikeAFile)
     const auto result = readGeometryBytes(test::boxObj, ".OBJ");
     ASSERT_TRUE(result.ok()) << result.problem;
     EXPECT_EQ(result.geometry->triangleCount(), 12u);
+    EXPECT_TRUE(readGeometryBytes(test::boxObj, "obj").ok());  // the dot may be left out
 }
 
 TEST(GeometryFrame, FbxCountsCentimetresTimesUnitScaleFactor)

@@ -117,7 +117,8 @@ bool isGeometryFileSupported(const std::filesystem::path& file)
 
 GeometryReadResult readGeometryBytes(std::string_view bytes, std::string_view extension)
 {
-    const auto lower = lowerExtension(std::filesystem::path("x" + std::string(extension)));
+    const std::string dotted = extension.starts_with('.') ? std::string(extension) : "." + std::string(extension);
+    const auto lower = lowerExtension(std::filesystem::path("x" + dotted));
     if (geometry::coinReads(lower))
         return finish(geometry::readWithCoin(bytes, {}), {});
     if (lower.empty() || !geometry::assimpReads(lower)) {

@@ -25,7 +25,7 @@ struct GeometryReadResult {
 };
 
 GeometryReadResult readGeometryFile(const std::filesystem::path& file);
-// `extension` (".obj", ".gltf", ".iv", ...) chooses the reader, as a file name's would.
+// `extension` (".obj", ".gltf", ".iv", ..., the dot optional) chooses the reader, as a file name's would.
 GeometryReadResult readGeometryBytes(std::string_view bytes, std::string_view extension);
 
 }  // namespace somod
