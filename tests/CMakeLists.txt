@@ -88,6 +88,8 @@ add_dependencies(mesh_command_tests sotool)
 somod_test(actor_tests unit
   actor/body_test.cpp
   actor/bvh_test.cpp
+  actor/gesture_test.cpp
+  actor/resources_test.cpp
   actor/scenarios_test.cpp
   actor/walk_test.cpp
   LIBS somod::runtime nlohmann_json::nlohmann_json)
