@@ -32,6 +32,27 @@ set_target_properties(somod_editor PROPERTIES AUTOMOC ON)
 target_include_directories(somod_editor PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/editor)
 target_link_libraries(somod_editor PUBLIC somod::formats Qt6::Widgets PRIVATE Eigen3::Eigen somod::options)
 
+# The 3D view (modeler/view, docs/view.md): Qt3D in the main window, with the runtime's transforms.
+find_package(Qt6 6.4 REQUIRED COMPONENTS 3DCore 3DRender 3DExtras)
+target_sources(somod_editor PRIVATE
+  view/manipulator.cpp
+  view/objectscene.cpp
+  view/objectview.cpp
+  view/orbitcamera.cpp
+  view/partgeometry.cpp
+  view/picking.cpp
+  view/qt3dmeshes.cpp
+  view/rendermesh.cpp
+  view/shapes.cpp
+  view/viewmath.cpp
+)
+target_include_directories(somod_editor PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/view)
+target_link_libraries(somod_editor PUBLIC Qt6::3DCore Qt6::3DRender Qt6::3DExtras PRIVATE somod::runtime)
+if(TARGET somod::geometry)
+  target_link_libraries(somod_editor PRIVATE somod::geometry)
+  target_compile_definitions(somod_editor PRIVATE SOMOD_VIEW_HAS_GEOMETRY)
+endif()
+
 add_executable(somod app/main.cpp)
 set_target_properties(somod PROPERTIES AUTOMOC ON)
 target_link_libraries(somod PRIVATE somod_editor somod::options)

@@ -13,6 +13,7 @@ packages=(
   python3 python3-jsonschema                       # checks the JSON files against the schema
   qt6-base-dev qt6-base-dev-tools                  # the somod modeler (Qt 6 Widgets)
   xvfb xauth libgl1-mesa-dri qt6-qpa-plugins       # its tests drive the real widgets under Xvfb
+  qt6-3d-dev                                       # the modeler's 3D view (Qt3D, its libraries and renderer plugins)
 )
 
 missing=()

@@ -4,6 +4,7 @@
 #include <QTimer>
 
 #include "mainwindow.h"
+#include "objectview.h"
 
 int main(int argc, char** argv)
 {
@@ -36,7 +37,7 @@ int main(int argc, char** argv)
     if (parser.isSet(screenshot)) {
         // Once the window is laid out and painted.
         QTimer::singleShot(300, &window, [&] {
-            const bool saved = window.grab().save(parser.value(screenshot));
+            const bool saved = window.objectView()->grabWithView(&window).save(parser.value(screenshot));
             QApplication::exit(saved ? 0 : 1);
         });
     }

@@ -27,6 +27,7 @@
 #include "edits.h"
 #include "editors/featureeditor.h"
 #include "featurelistmodel.h"
+#include "objectview.h"
 #include "recovery.h"
 #include "somod/common/names.h"
 #include "somod/common/references.h"
@@ -113,7 +114,7 @@ MainWindow::MainWindow(const QString& recoveryFolder, QWidget* parent)
     restoreGeometry(settings.value("mainWindow/geometry").toByteArray());
     restoreState(settings.value("mainWindow/state").toByteArray());
     if (!settings.contains("mainWindow/geometry"))
-        resize(1200, 760);
+        resize(1500, 900);
     updateRecentMenu();
 }
 
@@ -214,6 +215,18 @@ void MainWindow::createDocks()
     undoDock->setWidget(undoView_);
     addDockWidget(Qt::RightDockWidgetArea, undoDock);
     viewMenu_->addActions({diagnosticsDock->toggleViewAction(), undoDock->toggleViewAction()});
+
+    // The 3D view (docs/view.md): a click there selects in the lists, the lists highlight there.
+    objectView_ = new view::ObjectView;
+    auto* viewDock = new QDockWidget(tr("3D View"), this);
+    viewDock->setObjectName("objectViewDock");
+    viewDock->setWidget(objectView_);
+    addDockWidget(Qt::RightDockWidgetArea, viewDock);
+    splitDockWidget(viewDock, undoDock, Qt::Vertical);
+    viewMenu_->addAction(viewDock->toggleViewAction());
+    auto* views = viewMenu_->addMenu(tr("3D &View"));
+    views->addActions(objectView_->viewActions());
+    connect(objectView_, &view::ObjectView::picked, this, [this](FeatureKind kind, int index) { select(kind, index); });
 }
 
 // A new document gets new lists, models and editors; the old ones go with the old document.
@@ -259,6 +272,8 @@ void MainWindow::setDocument(std::unique_ptr<Document> document)
         connect(view->selectionModel(), &QItemSelectionModel::currentChanged, this,
                 [this, kind](const QModelIndex& current) {
                     featureEditors_[static_cast<std::size_t>(kind)]->setIndex(current.isValid() ? current.row() : -1);
+                    if (!showingDescription() && currentKind() == kind)
+                        objectView_->setSelection(kind, current.isValid() ? current.row() : -1);
                     updateActions();
                 });
         connect(view, &QListView::doubleClicked, this, [this] { renameCurrent(); });
@@ -280,6 +295,7 @@ void MainWindow::setDocument(std::unique_ptr<Document> document)
     redoAction_->setEnabled(stack->canRedo());
 
     diagnostics_->setDocument(doc);
+    objectView_->setDocument(doc);
     recovery_->watch(doc);
     connect(doc, &Document::modifiedChanged, this, [this] { updateTitle(); });
     connect(doc, &Document::fileNameChanged, this, [this] { updateTitle(); });
@@ -300,6 +316,9 @@ void MainWindow::showKind(int row)
         if (!view->currentIndex().isValid() && view->model()->rowCount() > 0)
             view->setCurrentIndex(view->model()->index(0, 0));
         view->setFocus();
+        objectView_->setSelection(currentKind(), currentIndex());
+    } else {
+        objectView_->setSelection(FeatureKind::Part, -1);
     }
     updateActions();
 }

@@ -14,6 +14,10 @@ class QStackedWidget;
 class QUndoView;
 class QMenu;
 
+namespace somod::view {
+class ObjectView;
+}
+
 namespace somod::editor {
 
 class DescriptionEditor;
@@ -52,6 +56,7 @@ public:
     DescriptionEditor* descriptionEditor() const { return descriptionEditor_; }
     DiagnosticsPanel* diagnosticsPanel() const { return diagnostics_; }
     Recovery* recovery() const { return recovery_.get(); }
+    view::ObjectView* objectView() const { return objectView_; }
 
     QAction* addAction() const { return addFeature_; }
     QAction* duplicateAction() const { return duplicateFeature_; }
@@ -97,6 +102,7 @@ private:
     DescriptionEditor* descriptionEditor_ = nullptr;
     DiagnosticsPanel* diagnostics_ = nullptr;
     QUndoView* undoView_ = nullptr;
+    view::ObjectView* objectView_ = nullptr;
     std::unique_ptr<Recovery> recovery_;
 
     QAction* newAction_ = nullptr;

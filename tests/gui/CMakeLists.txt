@@ -30,3 +30,7 @@ set_target_properties(gui_crasher PROPERTIES AUTOMOC ON)
 target_link_libraries(gui_crasher PRIVATE somod_editor somod::options)
 
 somod_gui_test(mainwindow_test mainwindow_test.cpp)
+
+# The 3D view (modeler/view): templates drawn, picking, highlighting, manipulators, references.
+find_package(Qt6 6.4 REQUIRED COMPONENTS 3DCore 3DRender 3DExtras)
+somod_gui_test(view_test view_test.cpp)

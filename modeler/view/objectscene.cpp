@@ -1,0 +1,215 @@
+#include "objectscene.h"
+
+#include <Qt3DCore/QEntity>
+#include <Qt3DCore/QTransform>
+#include <Qt3DExtras/QPhongMaterial>
+#include <Qt3DRender/QGeometryRenderer>
+
+#include "picking.h"
+#include "qt3dmeshes.h"
+#include "shapes.h"
+#include "viewmath.h"
+
+namespace somod::view {
+namespace {
+
+const QColor positionColor(40, 150, 70);
+const QColor leftHandColor(225, 170, 140);
+const QColor rightHandColor(200, 150, 200);
+
+}  // namespace
+
+ObjectScene::ObjectScene(Qt3DCore::QEntity* root, PartGeometry& geometry) : root_(root), geometry_(geometry)
+{
+    arrow_ = makeShape(arrowMesh(400, positionColor));
+}
+
+ObjectScene::~ObjectScene() = default;
+
+Qt3DRender::QGeometryRenderer* ObjectScene::rendererOf(const SharedMesh& mesh)
+{
+    auto& entry = renderers_[mesh.get()];
+    if (!entry.second) {
+        entry.first = mesh;
+        entry.second = makeRenderer(*mesh, root_);
+    }
+    return entry.second;
+}
+
+SharedShape ObjectScene::handOf(const Gesture& gesture)
+{
+    const auto shape = handShapeOf(gesture.handShape);
+    const bool right = gesture.modeledFor == Hand::Right;
+    auto& hand = hands_[int(shape) * 2 + int(right)];
+    if (!hand)
+        hand = makeShape(handMesh(shape, right, right ? rightHandColor : leftHandColor));
+    return hand;
+}
+
+void ObjectScene::add(const ItemId& id, int instance, const SharedShape& shape)
+{
+    SceneItem item;
+    item.id = id;
+    item.instance = instance;
+    item.shape = shape;
+    item.entity = new Qt3DCore::QEntity(itemsRoot_);
+    item.transform = new Qt3DCore::QTransform(item.entity);
+    item.entity->addComponent(item.transform);
+    for (const auto& mesh : shape->meshes) {
+        auto* piece = item.entity;
+        if (shape->meshes.size() > 1)
+            piece = new Qt3DCore::QEntity(item.entity);
+        // A material of its own: materials shared between entities left all but the first
+        // entity undrawn with Qt 6.4's OpenGL renderer.
+        auto* material = new Qt3DExtras::QPhongMaterial(piece);
+        material->setShininess(40);
+        material->setSpecular(QColor(40, 40, 40));
+        piece->addComponent(rendererOf(mesh));
+        piece->addComponent(material);
+        item.pieces.push_back(piece);
+        item.materials.push_back(material);
+    }
+    applyColor(item, false);
+    items_.push_back(item);
+}
+
+void ObjectScene::rebuild(const SmartObject& object, const QString& objectFile, const std::vector<QMatrix4x4>& placements)
+{
+    delete itemsRoot_;
+    itemsRoot_ = new Qt3DCore::QEntity(root_);
+    items_.clear();
+    warnings_.clear();
+    placements_ = placements.empty() ? std::vector<QMatrix4x4>{{}} : placements;
+    std::vector<SharedShape> partShapes;
+    for (const auto& part : object.parts) {
+        partShapes.push_back(geometry_.shape(part, objectFile));
+        for (const auto& warning : geometry_.warnings(part, objectFile))
+            warnings_ << QString("part '%1': %2").arg(QString::fromStdString(part.name), warning);
+    }
+    for (int instance = 0; instance < int(placements_.size()); ++instance) {
+        for (std::size_t i = 0; i < object.parts.size(); ++i)
+            add({FeatureKind::Part, int(i)}, instance, partShapes[i]);
+        for (std::size_t i = 0; i < object.positions.size(); ++i)
+            add({FeatureKind::Position, int(i)}, instance, arrow_);
+        for (std::size_t i = 0; i < object.gestures.size(); ++i)
+            add({FeatureKind::Gesture, int(i)}, instance, handOf(object.gestures[i]));
+    }
+    // Renderers of meshes no longer shown go (the cache holds the last reference).
+    for (auto it = renderers_.begin(); it != renderers_.end();) {
+        if (it->second.first.use_count() == 1) {
+            delete it->second.second;
+            it = renderers_.erase(it);
+        } else {
+            ++it;
+        }
+    }
+    if (highlight_ && !find(*highlight_))
+        highlight_.reset();
+    setHighlight(highlight_);
+    place(object);
+}
+
+void ObjectScene::place(const SmartObject& object, const std::vector<QMatrix4x4>& motions)
+{
+    const auto worlds = partWorlds(object, motions);
+    for (auto& item : items_) {
+        const auto i = std::size_t(item.id.index);
+        QMatrix4x4 world;
+        switch (item.id.kind) {
+        case FeatureKind::Part:
+            if (i < worlds.size())
+                world = worlds[i];
+            break;
+        case FeatureKind::Position:
+            if (i < object.positions.size())
+                world = positionFrame(object.positions[i]);
+            break;
+        case FeatureKind::Gesture:
+            if (i < object.gestures.size())
+                world = toQt(object.gestures[i].handMatrix);
+            break;
+        default: break;
+        }
+        item.world = placements_[std::size_t(item.instance)] * world;
+        item.transform->setMatrix(item.world);
+    }
+}
+
+void ObjectScene::preview(const ItemId& id, const QMatrix4x4& world)
+{
+    for (auto& item : items_)
+        if (item.id == id && item.instance == 0) {
+            item.world = world;
+            item.transform->setMatrix(world);
+        }
+}
+
+void ObjectScene::applyColor(SceneItem& item, bool highlighted)
+{
+    for (std::size_t m = 0; m < item.materials.size(); ++m) {
+        const QColor own = item.shape->meshes[m]->color;
+        // The selection keeps a trace of its own colour, so that a part's materials still read.
+        const QColor base = highlighted ? QColor::fromRgbF(0.6f * highlightColor().redF() + 0.4f * own.redF(),
+                                                           0.6f * highlightColor().greenF() + 0.4f * own.greenF(),
+                                                           0.6f * highlightColor().blueF() + 0.4f * own.blueF())
+                                        : own;
+        item.materials[m]->setDiffuse(base);
+        item.materials[m]->setAmbient(
+            QColor::fromRgbF(base.redF() * 0.35f, base.greenF() * 0.35f, base.blueF() * 0.35f));
+    }
+}
+
+void ObjectScene::setHighlight(std::optional<ItemId> id)
+{
+    highlight_ = id;
+    for (auto& item : items_)
+        applyColor(item, id && item.id == *id);
+}
+
+const SceneItem* ObjectScene::find(const ItemId& id) const
+{
+    for (const auto& item : items_)
+        if (item.id == id && item.instance == 0)
+            return &item;
+    return nullptr;
+}
+
+std::optional<ItemId> ObjectScene::pick(const QVector3D& origin, const QVector3D& direction) const
+{
+    std::optional<ItemId> best;
+    float nearest = 0;
+    for (const auto& item : items_) {
+        if (item.instance != 0)
+            continue;
+        for (const auto& mesh : item.shape->meshes) {
+            const auto hit = intersect(*mesh, item.world, origin, direction);
+            if (hit && (!best || *hit < nearest)) {
+                best = item.id;
+                nearest = *hit;
+            }
+        }
+    }
+    return best;
+}
+
+Bounds ObjectScene::bounds(const SceneItem& item) const
+{
+    Bounds b;
+    const auto& m = item.shape->bounds;
+    if (m.empty)
+        return b;
+    for (int c = 0; c < 8; ++c)
+        b.add(item.world.map(QVector3D(c & 1 ? m.max.x() : m.min.x(), c & 2 ? m.max.y() : m.min.y(),
+                                       c & 4 ? m.max.z() : m.min.z())));
+    return b;
+}
+
+Bounds ObjectScene::bounds() const
+{
+    Bounds b;
+    for (const auto& item : items_)
+        b.add(bounds(item));
+    return b;
+}
+
+}  // namespace somod::view

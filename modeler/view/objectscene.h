@@ -1,0 +1,96 @@
+#pragma once
+
+#include <QColor>
+#include <QMatrix4x4>
+#include <QString>
+#include <QStringList>
+#include <map>
+#include <optional>
+#include <vector>
+
+#include "partgeometry.h"
+#include "rendermesh.h"
+#include "somod/common/smartobject.h"
+
+namespace Qt3DCore {
+class QEntity;
+class QTransform;
+}  // namespace Qt3DCore
+namespace Qt3DExtras {
+class QPhongMaterial;
+}
+namespace Qt3DRender {
+class QGeometryRenderer;
+}
+
+namespace somod::view {
+
+// Which feature a thing in the view shows.
+struct ItemId {
+    FeatureKind kind = FeatureKind::Part;
+    int index = -1;
+    friend bool operator==(const ItemId&, const ItemId&) = default;
+};
+
+// One drawn feature: a part with its mesh, a position's arrow, a gesture's hand.
+struct SceneItem {
+    ItemId id;
+    int instance = 0;
+    SharedShape shape;
+    QMatrix4x4 world;  // where it is drawn, in object coordinates (times its instance's placement)
+    Qt3DCore::QEntity* entity = nullptr;
+    Qt3DCore::QTransform* transform = nullptr;
+    std::vector<Qt3DCore::QEntity*> pieces;               // one per mesh of the shape
+    std::vector<Qt3DExtras::QPhongMaterial*> materials;  // one per piece
+};
+
+// The Qt3D entities of a smart object: parts in their hierarchy with their matrices and
+// materials, positions as arrows, gestures as hands at their hand matrices; the selected
+// feature highlighted. Rebuilt when features come and go, re-placed when they change.
+class ObjectScene {
+public:
+    ObjectScene(Qt3DCore::QEntity* root, PartGeometry& geometry);
+    ~ObjectScene();
+    ObjectScene(const ObjectScene&) = delete;
+    ObjectScene& operator=(const ObjectScene&) = delete;
+
+    // Everything again; parts' files are relative to the folder of `objectFile`;
+    // `placements`: one copy of the object at each (the benchmark's scene).
+    void rebuild(const SmartObject& object, const QString& objectFile, const std::vector<QMatrix4x4>& placements = {{}});
+    // Only the matrices; `motions` moves parts (a previewed command, partWorlds).
+    void place(const SmartObject& object, const std::vector<QMatrix4x4>& motions = {});
+    // Draws one item elsewhere until the next place() (a drag in progress).
+    void preview(const ItemId& id, const QMatrix4x4& world);
+
+    void setHighlight(std::optional<ItemId> id);
+    std::optional<ItemId> highlight() const { return highlight_; }
+    static QColor highlightColor() { return {255, 140, 0}; }
+
+    const std::vector<SceneItem>& items() const { return items_; }
+    const SceneItem* find(const ItemId& id) const;
+    // The nearest item of the first instance along a ray, if any.
+    std::optional<ItemId> pick(const QVector3D& origin, const QVector3D& direction) const;
+    Bounds bounds() const;
+    Bounds bounds(const SceneItem& item) const;
+    // Parts shown as placeholders, and why.
+    const QStringList& warnings() const { return warnings_; }
+
+private:
+    Qt3DRender::QGeometryRenderer* rendererOf(const SharedMesh& mesh);
+    SharedShape handOf(const Gesture& gesture);
+    void add(const ItemId& id, int instance, const SharedShape& shape);
+    void applyColor(SceneItem& item, bool highlighted);
+
+    Qt3DCore::QEntity* root_;
+    Qt3DCore::QEntity* itemsRoot_ = nullptr;
+    PartGeometry& geometry_;
+    std::map<const RenderMesh*, std::pair<SharedMesh, Qt3DRender::QGeometryRenderer*>> renderers_;
+    std::map<int, SharedShape> hands_;
+    SharedShape arrow_;
+    std::vector<SceneItem> items_;
+    std::vector<QMatrix4x4> placements_;
+    std::optional<ItemId> highlight_;
+    QStringList warnings_;
+};
+
+}  // namespace somod::view

@@ -1,0 +1,737 @@
+#include "objectview.h"
+
+#include <QAction>
+#include <QActionGroup>
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QEventLoop>
+#include <QHBoxLayout>
+#include <QKeyEvent>
+#include <QLabel>
+#include <QMouseEvent>
+#include <QPainter>
+#include <QSlider>
+#include <QSurfaceFormat>
+#include <QTimer>
+#include <QToolBar>
+#include <QToolButton>
+#include <QVBoxLayout>
+#include <QWheelEvent>
+#include <Qt3DCore/QEntity>
+#include <Qt3DCore/QTransform>
+#include <Qt3DExtras/Qt3DWindow>
+#include <Qt3DRender/QCamera>
+#include <Qt3DRender/QCameraSelector>
+#include <Qt3DRender/QClearBuffers>
+#include <Qt3DRender/QDirectionalLight>
+#include <Qt3DRender/QLayer>
+#include <Qt3DRender/QLayerFilter>
+#include <Qt3DRender/QRenderCapture>
+#include <Qt3DRender/QRenderSettings>
+#include <Qt3DRender/QRenderSurfaceSelector>
+#include <Qt3DRender/QViewport>
+
+#include <utility>
+
+#include "document.h"
+#include "edits.h"
+#include "qt3dmeshes.h"
+#include "undocommands.h"
+
+namespace somod::view {
+namespace {
+
+constexpr float orbitDegreesPerPixel = 0.4f;
+constexpr int sliderSteps = 1000;
+constexpr int defaultSamples = 4;
+
+bool shownInView(FeatureKind kind)
+{
+    return kind == FeatureKind::Part || kind == FeatureKind::Position || kind == FeatureKind::Gesture;
+}
+
+std::vector<std::string> shapesOf(const SmartObject& object)
+{
+    std::vector<std::string> shapes;
+    for (const auto& part : object.parts)
+        shapes.push_back(part.file);
+    shapes.emplace_back("|");
+    for (const auto& gesture : object.gestures)
+        shapes.push_back(gesture.handShape + (gesture.modeledFor == Hand::Right ? "/r" : "/l"));
+    shapes.push_back(std::to_string(object.positions.size()));
+    return shapes;
+}
+
+QString name(const std::string& text)
+{
+    return QString::fromStdString(text);
+}
+
+}  // namespace
+
+ObjectView::ObjectView(QWidget* parent) : QWidget(parent), geometry_(makePartGeometry())
+{
+    setObjectName("objectView");
+    // Qt 6.4's RHI renderer gives captures upside down under Mesa; the OpenGL one does not.
+    if (qEnvironmentVariableIsEmpty("QT3D_RENDERER"))
+        qputenv("QT3D_RENDERER", "opengl");
+    window_ = new Qt3DExtras::Qt3DWindow;
+    // Qt3DWindow asks for 8 samples; software OpenGL (Mesa's llvmpipe) pays for each of them on
+    // every pixel. SOMOD_VIEW_SAMPLES overrides (0: no multisampling).
+    QSurfaceFormat format = window_->format();
+    format.setSamples(qEnvironmentVariableIsSet("SOMOD_VIEW_SAMPLES") ? qEnvironmentVariableIntValue("SOMOD_VIEW_SAMPLES")
+                                                                        : defaultSamples);
+    window_->setFormat(format);
+    container_ = QWidget::createWindowContainer(window_, this);
+    container_->setObjectName("objectViewWindow");
+    container_->setFocusPolicy(Qt::StrongFocus);
+    container_->setMinimumSize(200, 150);
+    window_->installEventFilter(this);
+
+    root_ = new Qt3DCore::QEntity;
+    overlay_ = new Qt3DRender::QLayer(root_);
+    overlay_->setRecursive(true);
+    qtCamera_ = window_->camera();
+    createFrameGraph();
+
+    makeLinesEntity(floorGrid(4000, 100), root_);
+    makeLinesEntity(axes(600), root_);
+    // A light from the camera and one from above, so that no face is black.
+    auto* lights = new Qt3DCore::QEntity(root_);
+    headLight_ = new Qt3DRender::QDirectionalLight(lights);
+    headLight_->setIntensity(0.8f);
+    auto* skyLight = new Qt3DRender::QDirectionalLight(lights);
+    skyLight->setWorldDirection({0.3f, -1, -0.2f});
+    skyLight->setIntensity(0.45f);
+    lights->addComponent(headLight_);
+    lights->addComponent(skyLight);
+
+    scene_ = std::make_unique<ObjectScene>(root_, *geometry_);
+    manipulator_ = std::make_unique<Manipulator>(root_, overlay_);
+    window_->setRootEntity(root_);
+
+    createActions();
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->setSpacing(0);
+    layout->addWidget(createToolBar());
+    layout->addWidget(container_, 1);
+    setStandardView(OrbitCamera::Standard::Iso);
+}
+
+ObjectView::~ObjectView()
+{
+    window_->removeEventFilter(this);
+}
+
+void ObjectView::createFrameGraph()
+{
+    // The window's surface and camera; the scene, then the handles over it, and the capture
+    // last (a capture reads the frame as the branch it ends leaves it).
+    auto* surface = new Qt3DRender::QRenderSurfaceSelector;
+    surface->setSurface(window_);
+    auto* viewport = new Qt3DRender::QViewport(surface);
+    auto* cameraSelector = new Qt3DRender::QCameraSelector(viewport);
+    cameraSelector->setCamera(qtCamera_);
+    // One pass clears and draws the scene; a second clears the depth and draws the handles
+    // over it (with no handles shown it clears nothing: a full-screen clear costs much under
+    // software OpenGL).
+    auto* clear = new Qt3DRender::QClearBuffers(cameraSelector);
+    clear->setBuffers(Qt3DRender::QClearBuffers::ColorDepthBuffer);
+    clear->setClearColor(QColor(236, 238, 242));
+    auto* sceneFilter = new Qt3DRender::QLayerFilter(clear);
+    sceneFilter->addLayer(overlay_);
+    sceneFilter->setFilterMode(Qt3DRender::QLayerFilter::DiscardAnyMatchingLayers);
+    auto* overlayFilter = new Qt3DRender::QLayerFilter(cameraSelector);
+    overlayFilter->addLayer(overlay_);
+    overlayFilter->setFilterMode(Qt3DRender::QLayerFilter::AcceptAnyMatchingLayers);
+    overlayClear_ = new Qt3DRender::QClearBuffers(overlayFilter);
+    overlayClear_->setBuffers(Qt3DRender::QClearBuffers::None);
+    capture_ = new Qt3DRender::QRenderCapture(overlayClear_);
+    window_->setActiveFrameGraph(surface);
+}
+
+void ObjectView::createActions()
+{
+    const auto make = [this](const QString& text, const QKeySequence& key, auto slot) {
+        auto* action = new QAction(text, this);
+        action->setShortcut(key);
+        action->setShortcutContext(Qt::WidgetWithChildrenShortcut);
+        connect(action, &QAction::triggered, this, slot);
+        addAction(action);
+        viewActions_.push_back(action);
+        return action;
+    };
+    using Standard = OrbitCamera::Standard;
+    make(tr("Front View"), QKeySequence(Qt::Key_1), [this] { setStandardView(Standard::Front); });
+    make(tr("Side View"), QKeySequence(Qt::Key_3), [this] { setStandardView(Standard::Right); });
+    make(tr("Top View"), QKeySequence(Qt::Key_7), [this] { setStandardView(Standard::Top); });
+    make(tr("Back View"), QKeySequence(Qt::CTRL | Qt::Key_1), [this] { setStandardView(Standard::Back); });
+    make(tr("Iso View"), QKeySequence(Qt::Key_0), [this] { setStandardView(Standard::Iso); });
+    make(tr("Frame Selection"), QKeySequence(Qt::Key_F), [this] { frameSelection(); });
+    make(tr("Frame All"), QKeySequence(Qt::Key_Home), [this] { frameAll(); });
+
+    auto* modes = new QActionGroup(this);
+    translateMode_ = make(tr("Move"), QKeySequence(Qt::Key_W), [this] {
+        manipulator_->setMode(Manipulator::Mode::Translate);
+        updateManipulator();
+    });
+    rotateMode_ = make(tr("Turn"), QKeySequence(Qt::Key_E), [this] {
+        manipulator_->setMode(Manipulator::Mode::Rotate);
+        updateManipulator();
+    });
+    for (auto* mode : {translateMode_, rotateMode_}) {
+        mode->setCheckable(true);
+        modes->addAction(mode);
+    }
+    translateMode_->setChecked(true);
+    snapAction_ = make(tr("Snap"), QKeySequence(Qt::Key_S), [this](bool on) { manipulator_->snap = on; });
+    snapAction_->setCheckable(true);
+    snapAction_->setChecked(manipulator_->snap);
+    defineAction_ = make(tr("Define Action"), QKeySequence(Qt::Key_A), [] {});
+    defineAction_->setCheckable(true);
+    connect(defineAction_, &QAction::toggled, this, [this](bool on) {
+        if (!on)
+            cancelDefinedAction();
+    });
+    defineAction_->setToolTip(tr("Drags of the selected part define a movement instead of moving it; "
+                                 "Save Action keeps it as an action and a command"));
+    saveAction_ = make(tr("Save Action"), QKeySequence(Qt::CTRL | Qt::Key_Return), [this] { saveDefinedAction(); });
+    saveAction_->setEnabled(false);
+}
+
+QWidget* ObjectView::createToolBar()
+{
+    auto* bar = new QToolBar;
+    bar->setObjectName("objectViewToolBar");
+    bar->setIconSize({16, 16});
+    for (int i = 0; i < 7; ++i)
+        bar->addAction(viewActions_[std::size_t(i)]);
+    bar->addSeparator();
+    bar->addAction(translateMode_);
+    bar->addAction(rotateMode_);
+    bar->addAction(snapAction_);
+    const auto spin = [bar](double max, double value, const QString& suffix, int decimals) {
+        auto* box = new QDoubleSpinBox;
+        box->setRange(-max, max);
+        box->setDecimals(decimals);
+        box->setValue(value);
+        box->setSuffix(suffix);
+        box->setKeyboardTracking(false);
+        bar->addWidget(box);
+        return box;
+    };
+    translateStep_ = spin(10000, manipulator_->translateStep, " mm", 1);
+    translateStep_->setMinimum(0);
+    translateStep_->setToolTip(tr("Snapping step of moves"));
+    rotateStep_ = spin(180, manipulator_->rotateStep, QString::fromUtf8("\u00b0"), 1);
+    rotateStep_->setMinimum(0);
+    rotateStep_->setToolTip(tr("Snapping step of turns"));
+    connect(translateStep_, &QDoubleSpinBox::valueChanged, this, [this](double v) { manipulator_->translateStep = v; });
+    connect(rotateStep_, &QDoubleSpinBox::valueChanged, this, [this](double v) { manipulator_->rotateStep = v; });
+
+    // Numeric entry: what a drag does as it goes, or a move to type and apply.
+    auto* numbers = new QToolBar;
+    numbers->setObjectName("objectViewNumbers");
+    numbers->addWidget(new QLabel(tr(" Move by ")));
+    const char* axesNames[3] = {"x", "y", "z"};
+    for (int a = 0; a < 3; ++a) {
+        numeric_[a] = new QDoubleSpinBox;
+        numeric_[a]->setRange(-1e6, 1e6);
+        numeric_[a]->setDecimals(2);
+        numeric_[a]->setPrefix(QString("%1 ").arg(axesNames[a]));
+        numeric_[a]->setSuffix(" mm");
+        numbers->addWidget(numeric_[a]);
+    }
+    numbers->addWidget(new QLabel(tr(" turn ")));
+    angle_ = new QDoubleSpinBox;
+    angle_->setRange(-360, 360);
+    angle_->setDecimals(2);
+    angle_->setSuffix(QString::fromUtf8("\u00b0"));
+    numbers->addWidget(angle_);
+    angleAxis_ = new QComboBox;
+    angleAxis_->addItems({tr("about x"), tr("about y"), tr("about z")});
+    angleAxis_->setCurrentIndex(1);
+    numbers->addWidget(angleAxis_);
+    auto* apply = numbers->addAction(tr("Apply"));
+    connect(apply, &QAction::triggered, this, [this] { applyNumericEntry(); });
+    numbers->addSeparator();
+    numbers->addAction(defineAction_);
+    numbers->addAction(saveAction_);
+    numbers->addSeparator();
+    commandLabel_ = new QLabel(tr(" Command "));
+    numbers->addWidget(commandLabel_);
+    commandSlider_ = new QSlider(Qt::Horizontal);
+    commandSlider_->setObjectName("commandSlider");
+    commandSlider_->setRange(0, sliderSteps);
+    commandSlider_->setMinimumWidth(120);
+    commandSlider_->setEnabled(false);
+    commandSlider_->setToolTip(tr("Select a command to preview it: the parts move from its ini to its end"));
+    numbers->addWidget(commandSlider_);
+    connect(commandSlider_, &QSlider::valueChanged, this, [this](int v) { previewCommand(double(v) / sliderSteps); });
+    warningLabel_ = new QLabel;
+    warningLabel_->setObjectName("objectViewWarnings");
+    numbers->addWidget(warningLabel_);
+
+    auto* bars = new QWidget;
+    auto* layout = new QVBoxLayout(bars);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->setSpacing(0);
+    layout->addWidget(bar);
+    layout->addWidget(numbers);
+    return bars;
+}
+
+QList<QAction*> ObjectView::viewActions() const
+{
+    return {viewActions_.begin(), viewActions_.end()};
+}
+
+QWindow* ObjectView::renderWindow() const
+{
+    return window_;
+}
+
+void ObjectView::setDocument(editor::Document* document)
+{
+    if (document_)
+        disconnect(document_, nullptr, this, nullptr);
+    document_ = document;
+    selection_.reset();
+    selectedIndex_ = -1;
+    definedSteps_.clear();
+    defineAction_->setChecked(false);
+    if (document_)
+        connect(document_, &editor::Document::changed, this, &ObjectView::documentChanged);
+    rebuild();
+    frameAll();
+    framePending_ = true;  // again once the window has its size
+}
+
+void ObjectView::rebuild()
+{
+    if (!document_) {
+        scene_->rebuild({}, {});
+        return;
+    }
+    scene_->rebuild(document_->object(), document_->fileName());
+    frameStale_ = true;
+    shownShapes_ = shapesOf(document_->object());
+    const auto& warnings = scene_->warnings();
+    warningLabel_->setText(warnings.isEmpty() ? QString() : tr(" %n part(s) not shown as modeled", nullptr,
+                                                                int(warnings.size())));
+    warningLabel_->setToolTip(warnings.join('\n'));
+    scene_->setHighlight(selection_);
+    replace();
+    emit warningsChanged(warnings);
+}
+
+void ObjectView::documentChanged(const editor::ChangeEvent& event)
+{
+    using Type = editor::ChangeEvent::Type;
+    if (event.type == Type::DescriptionChanged)
+        return;
+    // Indices shift when features come and go; the lists then say what is selected.
+    if (event.type != Type::FeatureChanged && shownInView(event.kind))
+        definedSteps_.clear();
+    if (event.type == Type::Reset || shapesOf(document_->object()) != shownShapes_)
+        rebuild();
+    else
+        replace();
+}
+
+// Where everything is now: the document, then the command being previewed or the action
+// being defined.
+void ObjectView::replace()
+{
+    if (!document_)
+        return;
+    if (selectedCommand() && commandSlider_->value() > 0)
+        previewCommand(double(commandSlider_->value()) / sliderSteps);
+    else if (!definedSteps_.empty())
+        previewDisplacement(definedSteps_);
+    else
+        scene_->place(document_->object());
+    updateManipulator();
+}
+
+void ObjectView::setSelection(FeatureKind kind, int index)
+{
+    const bool sameCommand = kind == FeatureKind::Command && selectedKind_ == kind && selectedIndex_ == index;
+    selectedKind_ = kind;
+    selectedIndex_ = index;
+    const std::optional<ItemId> next =
+        shownInView(kind) && index >= 0 ? std::optional<ItemId>(ItemId{kind, index}) : std::nullopt;
+    if (next != selection_ && !definedSteps_.empty())
+        defineAction_->setChecked(false);  // drops the movement being defined
+    selection_ = next;
+    scene_->setHighlight(selection_);
+    const auto command = selectedCommand();
+    commandSlider_->setEnabled(command.has_value());
+    const editor::Document* document = document_.data();
+    commandLabel_->setText(command && document
+                               ? tr(" Command '%1' ").arg(name(document->object().commands[std::size_t(*command)].name))
+                               : tr(" Command "));
+    if (!sameCommand) {
+        const QSignalBlocker block(commandSlider_);
+        commandSlider_->setValue(0);
+    }
+    replace();
+}
+
+std::optional<int> ObjectView::selectedCommand() const
+{
+    const editor::Document* document = document_.data();
+    if (!document || selectedKind_ != FeatureKind::Command || selectedIndex_ < 0 ||
+        selectedIndex_ >= int(document->object().commands.size()))
+        return std::nullopt;
+    return selectedIndex_;
+}
+
+void ObjectView::previewCommand(double s)
+{
+    const auto command = selectedCommand();
+    const editor::Document* document = document_.data();
+    if (!command || !document)
+        return;
+    const auto& object = document->object();
+    scene_->place(object, commandMotions(object, object.commands[std::size_t(*command)].name, s));
+    updateManipulator();
+}
+
+void ObjectView::setStandardView(OrbitCamera::Standard view)
+{
+    framePending_ = false;
+    camera_.setStandard(view);
+    updateCamera();
+}
+
+void ObjectView::frameAll()
+{
+    framePending_ = false;
+    auto bounds = scene_->bounds();
+    if (bounds.empty) {
+        bounds.add({-500, 0, -500});
+        bounds.add({500, 1000, 500});
+    }
+    camera_.frame(bounds);
+    updateCamera();
+}
+
+void ObjectView::frameSelection()
+{
+    framePending_ = false;
+    const SceneItem* item = selection_ ? scene_->find(*selection_) : nullptr;
+    if (!item) {
+        frameAll();
+        return;
+    }
+    camera_.frame(scene_->bounds(*item));
+    updateCamera();
+}
+
+void ObjectView::updateCamera()
+{
+    camera_.viewport = window_->size().isEmpty() ? QSizeF(800, 600) : QSizeF(window_->size());
+    qtCamera_->lens()->setPerspectiveProjection(camera_.fieldOfView,
+                                                float(camera_.viewport.width() / camera_.viewport.height()),
+                                                camera_.nearPlane(), camera_.farPlane());
+    qtCamera_->setPosition(camera_.eye());
+    qtCamera_->setViewCenter(camera_.target);
+    qtCamera_->setUpVector(camera_.up());
+    frameStale_ = true;
+    // The head light comes from over the viewer's shoulder.
+    const QVector3D forward = (camera_.target - camera_.eye()).normalized();
+    headLight_->setWorldDirection((forward + QVector3D(0, -0.4f, 0)).normalized());
+    updateManipulator();
+}
+
+QPointF ObjectView::project(const QVector3D& point) const
+{
+    return camera_.project(point).toPointF();
+}
+
+void ObjectView::updateManipulator()
+{
+    const SceneItem* item = selection_ ? scene_->find(*selection_) : nullptr;
+    overlayClear_->setBuffers(item ? Qt3DRender::QClearBuffers::DepthBuffer : Qt3DRender::QClearBuffers::None);
+    if (!item) {
+        manipulator_->hide();
+        return;
+    }
+    // Parts turn about the middle of what they show; glyphs about their own origin.
+    const QVector3D center =
+        item->id.kind == FeatureKind::Part ? scene_->bounds(*item).center() : item->world.map(QVector3D());
+    if (!manipulator_->dragging())
+        manipulator_->show(center, camera_);
+}
+
+bool ObjectView::eventFilter(QObject* watched, QEvent* event)
+{
+    if (watched != window_)
+        return QWidget::eventFilter(watched, event);
+    switch (event->type()) {
+    case QEvent::MouseButtonPress: mousePress(static_cast<QMouseEvent*>(event)); return true;
+    case QEvent::MouseMove: mouseMove(static_cast<QMouseEvent*>(event)); return true;
+    case QEvent::MouseButtonRelease: mouseRelease(static_cast<QMouseEvent*>(event)); return true;
+    case QEvent::Wheel: {
+        const auto* wheel = static_cast<QWheelEvent*>(event);
+        camera_.zoom(std::pow(0.9f, float(wheel->angleDelta().y()) / 120.f));
+        updateCamera();
+        return true;
+    }
+    case QEvent::Resize:
+        if (framePending_ && !window_->size().isEmpty()) {
+            framePending_ = false;
+            frameAll();
+        }
+        updateCamera();
+        break;
+    case QEvent::KeyPress: {
+        // The Qt3D window is not a widget: its keys reach the window's shortcuts from here.
+        const auto* key = static_cast<QKeyEvent*>(event);
+        const QKeySequence sequence(key->keyCombination());
+        QList<QAction*> candidates = viewActions();
+        candidates += window()->findChildren<QAction*>();
+        for (auto* action : candidates)
+            if (action->isEnabled() && action->shortcuts().contains(sequence)) {
+                action->trigger();
+                return true;
+            }
+        if (key->key() == Qt::Key_Escape && manipulator_->dragging()) {
+            manipulator_->endDrag();
+            drag_ = Drag::None;
+            replace();
+            return true;
+        }
+        break;
+    }
+    default: break;
+    }
+    return QWidget::eventFilter(watched, event);
+}
+
+void ObjectView::mousePress(QMouseEvent* event)
+{
+    framePending_ = false;
+    container_->setFocus();
+    pressPoint_ = lastPoint_ = event->position();
+    moved_ = false;
+    if (event->button() == Qt::LeftButton && !(event->modifiers() & Qt::ShiftModifier)) {
+        if (const auto axis = manipulator_->handleAt(camera_, event->position())) {
+            manipulator_->beginDrag(*axis, camera_, event->position());
+            drag_ = Drag::Handle;
+            return;
+        }
+        drag_ = Drag::Orbit;
+    } else if (event->button() == Qt::MiddleButton || event->button() == Qt::LeftButton) {
+        drag_ = Drag::Pan;
+    } else if (event->button() == Qt::RightButton) {
+        drag_ = Drag::Zoom;
+    }
+}
+
+void ObjectView::mouseMove(QMouseEvent* event)
+{
+    const QPointF delta = event->position() - lastPoint_;
+    lastPoint_ = event->position();
+    if ((event->position() - pressPoint_).manhattanLength() > 3)
+        moved_ = true;
+    switch (drag_) {
+    case Drag::None: return;
+    case Drag::Orbit: camera_.orbit(-float(delta.x()) * orbitDegreesPerPixel, float(delta.y()) * orbitDegreesPerPixel); break;
+    case Drag::Pan: camera_.pan(delta); break;
+    case Drag::Zoom: camera_.zoom(std::pow(1.01f, float(delta.y()))); break;
+    case Drag::Handle: showDrag(manipulator_->drag(camera_, event->position())); return;
+    }
+    updateCamera();
+}
+
+void ObjectView::mouseRelease(QMouseEvent* event)
+{
+    const Drag drag = drag_;
+    drag_ = Drag::None;
+    if (drag == Drag::Handle) {
+        const Displacement step = manipulator_->drag(camera_, event->position());
+        manipulator_->endDrag();
+        commit(step);
+        return;
+    }
+    if (drag != Drag::Orbit || moved_)
+        return;
+    // A click: the feature under the mouse.
+    QVector3D origin, direction;
+    camera_.ray(event->position(), origin, direction);
+    const auto hit = scene_->pick(origin, direction);
+    if (!hit)
+        return;
+    setSelection(hit->kind, hit->index);
+    emit picked(hit->kind, hit->index);
+}
+
+void ObjectView::showDrag(const Displacement& step)
+{
+    // The numeric fields follow the drag.
+    for (int a = 0; a < 3; ++a)
+        numeric_[a]->setValue(step.type == Displacement::Type::Translate ? step.axis[std::size_t(a)] * step.amount : 0);
+    angle_->setValue(step.type == Displacement::Type::Rotate ? step.amount : 0);
+    if (step.type == Displacement::Type::Rotate)
+        angleAxis_->setCurrentIndex(step.axis[0] != 0 ? 0 : step.axis[1] != 0 ? 1 : 2);
+    auto steps = definedSteps_;
+    steps.push_back(step);
+    previewDisplacement(steps);
+}
+
+// Draws the selection displaced by `steps` (and a part's children with it); the document
+// is not touched.
+void ObjectView::previewDisplacement(const std::vector<Displacement>& steps)
+{
+    if (!document_ || !selection_)
+        return;
+    SmartObject moved = document_->object();
+    const auto i = std::size_t(selection_->index);
+    for (const auto& step : steps) {
+        if (step.isNone())
+            continue;
+        switch (selection_->kind) {
+        case FeatureKind::Part: moved.parts[i].matrix = displacedPartMatrix(moved, selection_->index, {step}); break;
+        case FeatureKind::Position: moved.positions[i] = displacedPosition(moved.positions[i], step); break;
+        case FeatureKind::Gesture:
+            moved.gestures[i].handMatrix = displacedHandMatrix(moved.gestures[i].handMatrix, step);
+            break;
+        default: break;
+        }
+    }
+    scene_->place(moved);
+}
+
+void ObjectView::commit(const Displacement& step)
+{
+    if (!document_ || !selection_ || step.isNone()) {
+        replace();
+        return;
+    }
+    const auto& object = document_->object();
+    const int index = selection_->index;
+    const auto i = std::size_t(index);
+    const bool turn = step.type == Displacement::Type::Rotate;
+    switch (selection_->kind) {
+    case FeatureKind::Part: {
+        if (defineAction_->isChecked()) {
+            definedSteps_.push_back(step);
+            saveAction_->setEnabled(true);
+            replace();
+            return;
+        }
+        auto part = object.parts[i];
+        part.matrix = displacedPartMatrix(object, index, {step});
+        editor::changeFeature<FeatureKind::Part>(
+            document_, index, part, (turn ? tr("Turn part '%1'") : tr("Move part '%1'")).arg(name(part.name)));
+        break;
+    }
+    case FeatureKind::Position: {
+        const auto position = displacedPosition(object.positions[i], step);
+        editor::changeFeature<FeatureKind::Position>(
+            document_, index, position,
+            (turn ? tr("Turn position '%1'") : tr("Move position '%1'")).arg(name(position.name)));
+        break;
+    }
+    case FeatureKind::Gesture: {
+        auto gesture = object.gestures[i];
+        gesture.handMatrix = displacedHandMatrix(gesture.handMatrix, step);
+        editor::changeFeature<FeatureKind::Gesture>(
+            document_, index, gesture,
+            (turn ? tr("Turn the hand of '%1'") : tr("Move the hand of '%1'")).arg(name(gesture.name)));
+        break;
+    }
+    default: break;
+    }
+    replace();
+}
+
+void ObjectView::applyNumericEntry()
+{
+    if (!document_ || !selection_)
+        return;
+    const QVector3D by(float(numeric_[0]->value()), float(numeric_[1]->value()), float(numeric_[2]->value()));
+    std::vector<Displacement> steps;
+    if (!by.isNull())
+        steps.push_back({Displacement::Type::Translate, toVec3(by.normalized()), {}, double(by.length())});
+    if (angle_->value() != 0) {
+        Vec3 axis{0, 0, 0};
+        axis[std::size_t(angleAxis_->currentIndex())] = 1;
+        steps.push_back({Displacement::Type::Rotate, axis, toVec3(manipulator_->center()), angle_->value()});
+    }
+    if (steps.size() > 1 && !defineAction_->isChecked())
+        document_->undoStack()->beginMacro(tr("Move and turn"));
+    for (const auto& step : steps)
+        commit(step);
+    if (steps.size() > 1 && !defineAction_->isChecked())
+        document_->undoStack()->endMacro();
+}
+
+void ObjectView::saveDefinedAction()
+{
+    if (!document_ || definedSteps_.empty() || !selection_ || selection_->kind != FeatureKind::Part)
+        return;
+    const auto& object = document_->object();
+    const auto& part = object.parts[std::size_t(selection_->index)];
+    const auto action = actionFromDisplacement(object, selection_->index, definedSteps_,
+                                               editor::uniqueName(object, FeatureKind::Action, "move_" + part.name));
+    CommandLine line;
+    line.name = editor::uniqueName(object, FeatureKind::Command, action.name);
+    line.action = action.name;
+    line.part = part.name;
+    definedSteps_.clear();
+    auto* stack = document_->undoStack();
+    const QString text = tr("Define action '%1'").arg(name(action.name));
+    stack->beginMacro(text);
+    stack->push(new editor::InsertFeature<FeatureKind::Action>(document_, int(object.actions.size()), action, text));
+    stack->push(new editor::InsertFeature<FeatureKind::Command>(document_, int(document_->object().commands.size()),
+                                                                line, text));
+    stack->endMacro();
+    defineAction_->setChecked(false);
+    saveAction_->setEnabled(false);
+    replace();
+}
+
+void ObjectView::cancelDefinedAction()
+{
+    definedSteps_.clear();
+    saveAction_->setEnabled(false);
+    replace();
+}
+
+QImage ObjectView::capture(int timeoutMs)
+{
+    // The frame under way when entities come or the camera moves may not show it yet: then
+    // the second frame is the one that does.
+    if (std::exchange(frameStale_, false))
+        capture(timeoutMs);
+    auto* reply = capture_->requestCapture();
+    QEventLoop loop;
+    connect(reply, &Qt3DRender::QRenderCaptureReply::completed, &loop, &QEventLoop::quit);
+    QTimer::singleShot(timeoutMs, &loop, &QEventLoop::quit);
+    if (!reply->isComplete())
+        loop.exec();
+    QImage image = reply->isComplete() ? reply->image() : QImage();
+    delete reply;
+    return image;
+}
+
+QImage ObjectView::grabWithView(QWidget* top)
+{
+    QImage shot = top->grab().toImage();
+    if (!isVisible())
+        return shot;
+    const QImage scene = capture();
+    if (!scene.isNull()) {
+        QPainter painter(&shot);
+        const QRect area(container_->mapTo(top, QPoint(0, 0)), container_->size());
+        painter.drawImage(area, scene);
+    }
+    return shot;
+}
+
+}  // namespace somod::view

@@ -1,0 +1,169 @@
+#pragma once
+
+#include <QImage>
+#include <QPointer>
+#include <QWidget>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "manipulator.h"
+#include "objectscene.h"
+#include "orbitcamera.h"
+#include "partgeometry.h"
+
+class QAction;
+class QActionGroup;
+class QCheckBox;
+class QComboBox;
+class QDoubleSpinBox;
+class QLabel;
+class QSlider;
+class QWindow;
+
+namespace Qt3DCore {
+class QEntity;
+}
+namespace Qt3DExtras {
+class Qt3DWindow;
+}
+namespace Qt3DRender {
+class QCamera;
+class QClearBuffers;
+class QDirectionalLight;
+class QLayer;
+class QRenderCapture;
+}  // namespace Qt3DRender
+
+namespace somod::editor {
+class Document;
+struct ChangeEvent;
+}  // namespace somod::editor
+
+namespace somod::view {
+
+// The 3D view of the modeler (thesis 4.4.2 and 4.4.3): the object drawn from its document in
+// a Qt3D window inside the widget tree, orbit, pan and zoom with the mouse, standard views,
+// a floor grid and axes; picking and highlighting of the selected feature; translate and
+// rotate manipulators whose every drag is one undo step; defining an action by displacing a
+// part; a slider that previews a command. See docs/view.md.
+class ObjectView final : public QWidget {
+    Q_OBJECT
+public:
+    explicit ObjectView(QWidget* parent = nullptr);
+    ~ObjectView() override;
+
+    void setDocument(editor::Document* document);
+    editor::Document* document() const { return document_; }
+
+    // The feature the lists show; parts, positions and gestures are highlighted, a command
+    // gets the preview slider. Does not emit picked().
+    void setSelection(FeatureKind kind, int index);
+    std::optional<ItemId> selection() const { return selection_; }
+
+    OrbitCamera& camera() { return camera_; }
+    void setStandardView(OrbitCamera::Standard view);
+    void frameSelection();
+    void frameAll();
+    // The Qt3D window (mouse and key events for tests go there) and a point of the object
+    // in its pixels.
+    QWindow* renderWindow() const;
+    QPointF project(const QVector3D& point) const;
+
+    ObjectScene& scene() { return *scene_; }
+    Qt3DCore::QEntity* rootEntity() const { return root_; }
+    Manipulator& manipulator() { return *manipulator_; }
+    QList<QAction*> viewActions() const;
+    QAction* defineActionAction() const { return defineAction_; }
+    QAction* saveActionAction() const { return saveAction_; }
+    QSlider* commandSlider() const { return commandSlider_; }
+
+    // Moves the selection by the numbers in the numeric fields (one undo step).
+    void applyNumericEntry();
+    // The parts as the selected command leaves them at `s` in [0, 1] (ini to end).
+    void previewCommand(double s);
+
+    // The next frame as rendered (Qt3D's render capture); null after `timeoutMs`.
+    QImage capture(int timeoutMs = 5000);
+    // `top` grabbed with the 3D view drawn in (a widget grab leaves the Qt3D window out).
+    QImage grabWithView(QWidget* top);
+
+    QSize sizeHint() const override { return {720, 560}; }
+
+signals:
+    // A click in the view chose this feature.
+    void picked(somod::FeatureKind kind, int index);
+    // The view's warnings changed (parts shown as placeholders).
+    void warningsChanged(const QStringList& warnings);
+
+protected:
+    bool eventFilter(QObject* watched, QEvent* event) override;
+
+private:
+    void createActions();
+    QWidget* createToolBar();
+    void createFrameGraph();
+    void documentChanged(const editor::ChangeEvent& event);
+    void rebuild();
+    void replace();
+    void updateCamera();
+    void updateManipulator();
+    void mousePress(QMouseEvent* event);
+    void mouseMove(QMouseEvent* event);
+    void mouseRelease(QMouseEvent* event);
+    // Applies a displacement to the selection: one undo step, or a step of the action being defined.
+    void commit(const Displacement& step);
+    void showDrag(const Displacement& step);
+    void previewDisplacement(const std::vector<Displacement>& steps);
+    void saveDefinedAction();
+    void cancelDefinedAction();
+    std::optional<int> selectedCommand() const;
+
+    QPointer<editor::Document> document_;
+    Qt3DExtras::Qt3DWindow* window_ = nullptr;
+    QWidget* container_ = nullptr;
+    Qt3DCore::QEntity* root_ = nullptr;
+    Qt3DRender::QCamera* qtCamera_ = nullptr;
+    Qt3DRender::QDirectionalLight* headLight_ = nullptr;
+    Qt3DRender::QLayer* overlay_ = nullptr;
+    Qt3DRender::QRenderCapture* capture_ = nullptr;
+    Qt3DRender::QClearBuffers* overlayClear_ = nullptr;
+    std::unique_ptr<PartGeometry> geometry_;
+    std::unique_ptr<ObjectScene> scene_;
+    std::unique_ptr<Manipulator> manipulator_;
+    OrbitCamera camera_;
+    std::optional<ItemId> selection_;
+    FeatureKind selectedKind_ = FeatureKind::Part;
+    int selectedIndex_ = -1;
+
+    // The mouse: what the press began.
+    enum class Drag { None, Orbit, Pan, Zoom, Handle };
+    Drag drag_ = Drag::None;
+    QPointF pressPoint_;
+    QPointF lastPoint_;
+    bool moved_ = false;
+    bool framePending_ = false;
+    bool frameStale_ = true;  // entities or the camera changed since the last capture
+
+    // The action being defined: the displacements so far, shown but not in the document.
+    std::vector<Displacement> definedSteps_;
+
+    QAction* defineAction_ = nullptr;
+    QAction* saveAction_ = nullptr;
+    QAction* translateMode_ = nullptr;
+    QAction* rotateMode_ = nullptr;
+    QAction* snapAction_ = nullptr;
+    std::vector<QAction*> viewActions_;
+    QDoubleSpinBox* translateStep_ = nullptr;
+    QDoubleSpinBox* rotateStep_ = nullptr;
+    QDoubleSpinBox* numeric_[3] = {};
+    QDoubleSpinBox* angle_ = nullptr;
+    QComboBox* angleAxis_ = nullptr;
+    QSlider* commandSlider_ = nullptr;
+    QLabel* commandLabel_ = nullptr;
+    QLabel* warningLabel_ = nullptr;
+    // What the parts and gestures look like, to tell a move from a change of shape.
+    std::vector<std::string> shownShapes_;
+};
+
+}  // namespace somod::view
