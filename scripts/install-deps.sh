@@ -10,6 +10,7 @@ packages=(
   libassimp-dev                                    # geometry files (sotool mesh-stats)
   libcoin-dev                                      # Open Inventor part files (.iv) through Coin3D; no Qt (SoQt is apart)
   libopenmesh-dev                                  # the peer of bench_starvertex
+  liborocos-kdl-dev                                # the peer of bench_ik (KDL's LMA chain solver)
   python3 python3-jsonschema                       # checks the JSON files against the schema
   qt6-base-dev qt6-base-dev-tools                  # the somod modeler (Qt 6 Widgets)
   xvfb xauth libgl1-mesa-dri qt6-qpa-plugins       # its tests drive the real widgets under Xvfb

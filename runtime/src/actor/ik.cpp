@@ -135,8 +135,44 @@ void IkSolver::configure(std::vector<int> dofs, std::vector<IkTask> tasks, RootH
         upper_[variables_ - 1] = root_.upper / rootScale;
     }
     active_.assign(at(variables_), 1);
-    projector_.resize(variables_, variables_);
+    int basisRows = 0;
+    for (std::size_t l = 0; l + 1 < levels_.size(); ++l)
+        basisRows += levels_[l].rows;
+    if (basisRows > maxBasisRows)
+        throw std::invalid_argument("the IK solver's priority levels above the last hold more than 48 rows");
+    basis_.resize(std::max(basisRows, 1), variables_);
+    fixed_.resize(variables_);
+
+    // How each DOF turns: about a signed coordinate axis of its joint (most do), or another.
+    dofTurn_.assign(at(s.dofCount()), 0);
+    for (int d = 0; d < s.dofCount(); ++d) {
+        const Eigen::Vector3d& axis = s.dof(d).axis;
+        for (int k = 0; k < 3; ++k)
+            if (std::abs(std::abs(axis[k]) - 1) < 1e-15)
+                dofTurn_[at(d)] = static_cast<std::int8_t>(axis[k] > 0 ? k + 1 : -(k + 1));
+    }
+    restRotation_.clear();
+    restIdentity_.clear();
+    for (const Link& link : links_) {
+        const Eigen::Quaterniond& rest = s.joint(link.joint).restRotation;
+        restRotation_.push_back(rest.toRotationMatrix());
+        restIdentity_.push_back(rest.isApprox(Eigen::Quaterniond::Identity(), 1e-15) ? 1 : 0);
+    }
 }
+
+namespace {
+
+// r = r * R(axis k, angle), k = 0, 1, 2 for x, y, z: two columns change.
+void turnAbout(Eigen::Matrix3d& r, int k, double angle)
+{
+    const double c = std::cos(angle), s = std::sin(angle);
+    const int a = (k + 1) % 3, b = (k + 2) % 3;
+    const Eigen::Vector3d ca = r.col(a), cb = r.col(b);
+    r.col(a) = c * ca + s * cb;
+    r.col(b) = c * cb - s * ca;
+}
+
+}  // namespace
 
 void IkSolver::forward(const Pose& pose, double height)
 {
@@ -153,21 +189,31 @@ void IkSolver::forward(const Pose& pose, double height)
         const Joint& joint = s.joint(link.joint);
         const Eigen::Matrix3d& parentRotation = link.parent < 0 ? rootRotation_ : rotation_[at(link.parent)];
         const Eigen::Vector3d& parentOrigin = link.parent < 0 ? rootOrigin_ : origin_[at(link.parent)];
-        origin_[l] = parentOrigin + parentRotation * joint.offset;
-        Eigen::Matrix3d r = parentRotation * joint.restRotation.toRotationMatrix();
+        origin_[l].noalias() = parentRotation * joint.offset;
+        origin_[l] += parentOrigin;
+        Eigen::Matrix3d& r = rotation_[l];
+        if (restIdentity_[l])
+            r = parentRotation;
+        else
+            r.noalias() = parentRotation * restRotation_[l];
         for (int k = 0; k < link.dofCount; ++k) {
             const int d = link.firstDof + k;
-            const Eigen::Vector3d& axis = joint.dofs[at(k)].axis;
             const int v = variableOfDof_[at(d)];
             const double angle = v >= 0 ? angles_[v] : pose.angles[d];
+            const int turn = dofTurn_[at(d)];
             if (v >= 0) {
-                axis_[at(v)] = r * axis;
+                axis_[at(v)] = turn > 0 ? Eigen::Vector3d(r.col(turn - 1))
+                               : turn < 0 ? Eigen::Vector3d(-r.col(-turn - 1))
+                                          : Eigen::Vector3d(r * joint.dofs[at(k)].axis);
                 pivot_[at(v)] = origin_[l];
             }
-            if (angle != 0)
-                r = r * Eigen::AngleAxisd(angle, axis).toRotationMatrix();
+            if (angle == 0)
+                continue;
+            if (turn != 0)
+                turnAbout(r, std::abs(turn) - 1, turn > 0 ? angle : -angle);
+            else
+                r = r * Eigen::AngleAxisd(angle, joint.dofs[at(k)].axis).toRotationMatrix();
         }
-        rotation_[l] = r;
     }
 }
 
@@ -251,40 +297,92 @@ bool IkSolver::levelRows(const Level& level, double height, MatrixRN& jacobian, 
     return within;
 }
 
+namespace {
+
+// Cholesky factor of the leading m x m block of g, in place (lower triangle). The matrices
+// here are small (m <= 24) and positive definite (damped).
+void cholesky(Eigen::Ref<Eigen::MatrixXd, 0, Eigen::OuterStride<>> g, Eigen::Index m)
+{
+    for (Eigen::Index j = 0; j < m; ++j) {
+        double d = g(j, j);
+        for (Eigen::Index k = 0; k < j; ++k)
+            d -= g(j, k) * g(j, k);
+        const double root = std::sqrt(std::max(d, 1e-300));
+        g(j, j) = root;
+        for (Eigen::Index i = j + 1; i < m; ++i) {
+            double v = g(i, j);
+            for (Eigen::Index k = 0; k < j; ++k)
+                v -= g(i, k) * g(j, k);
+            g(i, j) = v / root;
+        }
+    }
+}
+
+}  // namespace
+
 void IkSolver::solveStep(VectorN& step, double postureGain)
 {
+    // Each level is solved in the null space of the levels above it. The row spaces of the
+    // levels' projected Jacobians are mutually orthogonal, so the projection is kept as an
+    // orthonormal basis of them (basis_, one block of rows per level: L^-1 X with
+    // X X^T + epsilon = L L^T): a level's projected Jacobian is J - (J basis^T) basis. The
+    // Jacobians are row-major and every product below runs along contiguous rows.
     const Eigen::Index n = variables_;
-    const double lambda2 = options_.damping * options_.damping;
     const double epsilon = 1e-6;
-    VectorN fixed = VectorN::Zero(n);
-    std::fill(active_.begin(), active_.end(), std::uint8_t{1});
     const int dofVariables = static_cast<int>(dofs_.size());
-
+    fixed_.setZero(n);
+    std::fill(active_.begin(), active_.end(), std::uint8_t{1});
     for (int pass = 0;; ++pass) {
         step.setZero(n);
-        projector_.setZero(n, n);
-        for (Eigen::Index v = 0; v < n; ++v)
-            projector_(v, v) = active_[at(static_cast<int>(v))] ? 1.0 : 0.0;
+        Eigen::Index rows = 0;
         for (std::size_t l = 0; l < levels_.size(); ++l) {
             const MatrixRN& j = jacobians_[l];
-            if (l == 0) {
-                projected_ = j;
-                for (Eigen::Index v = 0; v < n; ++v)
-                    if (!active_[at(static_cast<int>(v))])
-                        projected_.col(v).setZero();
-            } else {
-                projected_.noalias() = j * projector_;
-            }
-            residual_ = errors_[l];
-            residual_.noalias() -= j * (step + fixed);
+            const Eigen::Index m = j.rows();
+            projected_ = j;
+            for (Eigen::Index v = 0; v < n; ++v)
+                if (!active_[at(static_cast<int>(v))])
+                    projected_.col(v).setZero();
+            for (Eigen::Index i = 0; i < m; ++i)
+                for (Eigen::Index k = 0; k < rows; ++k)
+                    projected_.row(i) -= j.row(i).dot(basis_.row(k)) * basis_.row(k);
+            moved_ = step + fixed_;
+            residual_.resize(m);
+            gram_.resize(m, m);
+            for (Eigen::Index i = 0; i < m; ++i)
+                residual_[i] = errors_[l][i] - j.row(i).dot(moved_.transpose());
             if (!levels_[l].required)
                 residual_ *= postureGain;
-            gram_.noalias() = projected_ * projected_.transpose();
-            const double largest = gram_.diagonal().maxCoeff();
+            double largest = 0;
+            for (Eigen::Index i = 0; i < m; ++i)
+                for (Eigen::Index k = 0; k <= i; ++k) {
+                    gram_(i, k) = projected_.row(i).dot(projected_.row(k));
+                    largest = std::max(largest, gram_(i, k));
+                }
             if (!(largest > 1e-12))
                 continue;  // nothing left to move this level
-            gram_.diagonal().array() += lambda2;
-            contribution_.noalias() = projected_.transpose() * gram_.ldlt().solve(residual_);
+            // Damping in proportion to the error, up to `damping`: a step never exceeds
+            // 1 / (2 * damping per mm) radians however singular the Jacobian, and close to the
+            // target the step is nearly Gauss-Newton's, so the last millimetre takes one step.
+            const double lambda = std::clamp(options_.dampingPerMm * errors_[l].norm(), 1e-3, options_.damping);
+            factor_ = gram_;
+            factor_.diagonal().array() += lambda * lambda;
+            cholesky(factor_, m);
+            // y = (X X^T + lambda^2)^-1 residual, then the contribution X^T y.
+            for (Eigen::Index i = 0; i < m; ++i) {
+                double v = residual_[i];
+                for (Eigen::Index k = 0; k < i; ++k)
+                    v -= factor_(i, k) * residual_[k];
+                residual_[i] = v / factor_(i, i);
+            }
+            for (Eigen::Index i = m; i-- > 0;) {
+                double v = residual_[i];
+                for (Eigen::Index k = i + 1; k < m; ++k)
+                    v -= factor_(k, i) * residual_[k];
+                residual_[i] = v / factor_(i, i);
+            }
+            contribution_.setZero(n);
+            for (Eigen::Index i = 0; i < m; ++i)
+                contribution_ += residual_[i] * projected_.row(i).transpose();
             // Each iteration's step stays small (the linearisation holds): a lower level
             // gets what the levels above it left of the step, so it never slows them down.
             double ratio = 1;
@@ -296,8 +394,17 @@ void IkSolver::solveStep(VectorN& step, double postureGain)
             }
             step.noalias() += contribution_ / ratio;
             if (l + 1 < levels_.size()) {
-                gram_.diagonal().array() += epsilon - lambda2;
-                projector_.noalias() -= projected_.transpose() * gram_.ldlt().solve(projected_);
+                factor_ = gram_;
+                factor_.diagonal().array() += epsilon;
+                cholesky(factor_, m);
+                for (Eigen::Index i = 0; i < m; ++i) {
+                    auto row = basis_.row(rows + i);
+                    row = projected_.row(i);
+                    for (Eigen::Index k = 0; k < i; ++k)
+                        row -= factor_(i, k) * basis_.row(rows + k);
+                    row /= factor_(i, i);
+                }
+                rows += m;
             }
         }
         bool clamped = false;
@@ -306,7 +413,7 @@ void IkSolver::solveStep(VectorN& step, double postureGain)
                 continue;
             const double next = angles_[v] + step[v];
             if (next > upper_[v] || next < lower_[v]) {
-                fixed[v] = std::clamp(next, lower_[v], upper_[v]) - angles_[v];
+                fixed_[v] = std::clamp(next, lower_[v], upper_[v]) - angles_[v];
                 step[v] = 0;
                 active_[at(static_cast<int>(v))] = 0;
                 clamped = true;
@@ -315,7 +422,7 @@ void IkSolver::solveStep(VectorN& step, double postureGain)
         if (!clamped || pass + 1 >= options_.limitPasses)
             break;
     }
-    step += fixed;
+    step += fixed_;
 }
 
 IkResult IkSolver::solve(Pose& pose)

@@ -23,12 +23,11 @@ Eigen::Quaterniond rotationOf(const Eigen::Isometry3d& frame)
     return Eigen::Quaterniond(frame.linear()).normalized();
 }
 
-void append(std::vector<int>& to, const std::vector<int>& from) { to.insert(to.end(), from.begin(), from.end()); }
-
 }  // namespace
 
 PushAction::PushAction(const Skeleton& skeleton, const HumanoidRoles& roles, PushOptions options)
-    : skeleton_(&skeleton), roles_(roles), options_(options), solver_(skeleton), lookSolver_(skeleton)
+    : skeleton_(&skeleton), roles_(roles), options_(options), solver_(skeleton),
+      legSolvers_{IkSolver(skeleton), IkSolver(skeleton)}, lookSolver_(skeleton)
 {
     solver_.options() = options_.ik;
     if (roles_.head >= 0 && roles_.neck >= 0 && skeleton.isAncestor(roles_.neck, roles_.head)) {
@@ -75,12 +74,12 @@ void PushAction::start(const Pose& pose, int hand, const Eigen::Isometry3d& targ
 
     std::vector<int> dofs = s.chainDofs(roles_.spineBase, roles_.wrist[side]);
     std::vector<IkTask> tasks;
-    const int posture = kneeFlexion_ ? 2 : 1;
+    const int posture = 1;
     IkTask handTask;
     handTask.kind = TaskKind::Frame;
     handTask.joint = roles_.wrist[side];
     handTask.local = roles_.hand[side];
-    handTask.priority = posture - 1;
+    handTask.priority = 0;
     tasks.push_back(handTask);
     handTask_ = 0;
     if (roles_.vt5 >= 0) {
@@ -105,25 +104,26 @@ void PushAction::start(const Pose& pose, int hand, const Eigen::Isometry3d& targ
     }
     RootHeight root;
     if (kneeFlexion_) {
+        // Knee flexion: each leg is its own small solve, after the upper body's, holding its
+        // foot where it stands; the upper body's solve moves the pelvis down, within how far
+        // the legs can follow (so the feet keep the highest priority).
         std::vector<Eigen::Isometry3d> now;
         s.forward(pose.root, pose.angles, now);
         for (std::size_t leg = 0; leg < 2; ++leg) {
-            append(dofs, s.chainDofs(roles_.hip[leg], roles_.ankle[leg]));
             IkTask foot;
             foot.kind = TaskKind::Frame;
             foot.joint = roles_.ankle[leg];
-            foot.priority = 0;
             foot.target = now[at(roles_.ankle[leg])];
-            tasks.push_back(foot);
+            legSolvers_[leg].configure(s.chainDofs(roles_.hip[leg], roles_.ankle[leg]), {foot});
+            legSolvers_[leg].options() = options_.ik;
         }
         root.enabled = true;
         root.standing = pose.root;
-        root.lower = -options_.maxRootDrop;
+        root.lower = -legReach(pose);
         root.upper = 0;
         // The pelvis is lowered gradually (thesis 5.4.3) by a share of how far the target is
         // below the resting hand: a posture task the hand may overrule.
-        drop_ = std::min(options_.maxRootDrop,
-                         options_.kneeShare * (restingHandHeight(pose, hand) - target.translation().y()));
+        drop_ = std::min(-root.lower, options_.kneeShare * (restingHandHeight(pose, hand) - target.translation().y()));
         IkTask pelvis;
         pelvis.kind = TaskKind::Position;
         pelvis.joint = 0;
@@ -182,8 +182,15 @@ bool PushAction::step(Pose& pose, const Eigen::Isometry3d& target)
     }
     lastTarget_ = target;
     lastSolve_ = solver_.solve(pose);
+    if (kneeFlexion_)
+        for (IkSolver& leg : legSolvers_) {
+            const IkResult feet = leg.solve(pose);
+            lastSolve_.positionError = std::max(lastSolve_.positionError, feet.positionError);
+            lastSolve_.angleError = std::max(lastSolve_.angleError, feet.angleError);
+            lastSolve_.converged = lastSolve_.converged && feet.converged;
+        }
     solveLook(pose);
-    hand_ = handNow(pose);
+    hand_ = solver_.effector(handTask_);  // the solve ended with the frames of its result
     if (phase_ == PushPhase::Reaching && frame_ >= frames_) {
         reachError_.millimetres = (hand_.translation() - p1_).norm();
         reachError_.degrees = angleBetween(hand_.linear(), q1_.toRotationMatrix()) * 180 / pi;
@@ -191,6 +198,27 @@ bool PushAction::step(Pose& pose, const Eigen::Isometry3d& target)
         ended = true;
     }
     return ended;
+}
+
+double PushAction::legReach(const Pose& pose)
+{
+    // How far down the pelvis may go with both feet held: lowered step by step, the legs
+    // solved at each, until a foot can no longer be held.
+    constexpr double stride = 20;
+    Pose trial = pose;
+    bendKnees(trial);
+    const double standing = pose.root.translation().y();
+    double reach = 0;
+    for (double drop = stride; drop <= options_.maxRootDrop; drop += stride) {
+        trial.root.translation().y() = standing - drop;
+        bool held = true;
+        for (IkSolver& leg : legSolvers_)
+            held = leg.solve(trial).converged && held;
+        if (!held)
+            break;
+        reach = drop;
+    }
+    return reach;
 }
 
 void PushAction::bendKnees(Pose& pose) const

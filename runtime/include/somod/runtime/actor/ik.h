@@ -55,7 +55,8 @@ struct IkOptions {
     int minIterations = 1;              // posture tasks improve a little every frame
     double positionTolerance = 0.01;    // mm, for required tasks
     double angleTolerance = 1e-4;       // radians, for required tasks
-    double damping = 20;                // lambda, in the units of the scaled rows (mm)
+    double damping = 20;                // the largest lambda, in the units of the scaled rows (mm)
+    double dampingPerMm = 2;            // lambda per mm of a level's error, up to `damping`
     double orientationScale = 300;      // mm per radian: weighs orientation rows against position
     double maxAngleStep = 0.3;          // radians per DOF per iteration
     double maxHeightStep = 60;          // mm per iteration for the root
@@ -75,6 +76,7 @@ class IkSolver {
 public:
     static constexpr int maxVariables = 48;
     static constexpr int maxLevelRows = 24;
+    static constexpr int maxBasisRows = 48;
 
     explicit IkSolver(const Skeleton& skeleton);
 
@@ -97,8 +99,7 @@ public:
     Eigen::Isometry3d effector(int i) const;
 
 private:
-    using MatrixN = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, maxVariables, maxVariables>;
-    using MatrixRN = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, maxLevelRows, maxVariables>;
+    using MatrixRN = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor, maxLevelRows, maxVariables>;
     using MatrixRR = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, maxLevelRows, maxLevelRows>;
     using VectorN = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, maxVariables, 1>;
     using VectorR = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, maxLevelRows, 1>;
@@ -142,11 +143,15 @@ private:
     std::vector<VectorR> errors_;
     VectorN angles_, lower_, upper_;
     std::vector<std::uint8_t> active_;
-    MatrixN projector_;
+    using MatrixBN = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor, maxBasisRows, maxVariables>;
+    std::vector<std::int8_t> dofTurn_;        // per skeleton DOF: +-1..3 for a signed x, y, z axis, 0 another
+    std::vector<Eigen::Matrix3d> restRotation_;  // per link
+    std::vector<std::uint8_t> restIdentity_;     // per link: whether its rest rotation is the identity
+    MatrixBN basis_;
     MatrixRN projected_;
-    MatrixRR gram_;
+    MatrixRR gram_, factor_;
     VectorR residual_;
-    VectorN contribution_;
+    VectorN contribution_, fixed_, moved_;
     Eigen::Matrix3d rootRotation_;
     Eigen::Vector3d rootOrigin_;
 };

@@ -10,6 +10,7 @@
 // neck and head towards a point. Whether a part rides with the hand (take, put) is the
 // runtime's business: it reads hand() each frame, or uses take()/carried()/put().
 
+#include <array>
 #include <optional>
 
 #include <Eigen/Geometry>
@@ -76,12 +77,14 @@ public:
 private:
     void solveLook(Pose& pose);
     void bendKnees(Pose& pose) const;
+    double legReach(const Pose& pose);
     Eigen::Isometry3d handNow(const Pose& pose);
 
     const Skeleton* skeleton_;
     HumanoidRoles roles_;
     PushOptions options_;
-    IkSolver solver_;
+    IkSolver solver_;                     // the hand and the column
+    std::array<IkSolver, 2> legSolvers_;  // each foot held in knee flexion
     IkSolver lookSolver_;
     PushPhase phase_ = PushPhase::Idle;
     bool kneeFlexion_ = false;
