@@ -104,6 +104,8 @@ somod_test(geometry_tests unit
   geometry/templates_test.cpp
   geometry/sanitizer_suppressions.cpp
   LIBS somod::geometry)
+find_package(assimp REQUIRED)  # the FBX test writes its file with Assimp's exporter
+target_link_libraries(geometry_tests PRIVATE assimp::assimp)
 # The committed template geometry is what templates/tools/make_geometry.py writes.
 find_program(SOMOD_GEOMETRY_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
 if(SOMOD_GEOMETRY_PYTHON)

@@ -2,6 +2,10 @@
 // units and axes, materials, and the star-vertex path with its fallback.
 #include <gtest/gtest.h>
 
+#include <assimp/Exporter.hpp>
+#include <assimp/Importer.hpp>
+#include <assimp/scene.h>
+
 #include <fstream>
 
 #include "geometryfiles.h"
@@ -173,6 +177,63 @@ TEST_F(GeometryImport, BytesInMemoryReadLikeAFile)
     ASSERT_TRUE(result.ok()) << result.problem;
     EXPECT_EQ(result.geometry->triangleCount(), 12u);
     EXPECT_TRUE(readGeometryBytes(test::boxObj, "obj").ok());  // the dot may be left out
+}
+
+// A real FBX file: Assimp's own exporter writes the tetrahedron as ASCII FBX (centimetres, y up),
+// then the test changes its GlobalSettings to inches with z up, as 3ds Max writes them.
+TEST_F(GeometryImport, FbxUnitScaleFactorAndAxesAreApplied)
+{
+    std::ofstream(folder / "tet.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n";
+    Assimp::Importer importer;
+    const aiScene* scene = importer.ReadFile((folder / "tet.obj").string(), 0);
+    ASSERT_NE(scene, nullptr);
+    Assimp::Exporter exporter;
+    ASSERT_EQ(exporter.Export(scene, "fbxa", (folder / "tet.fbx").string()), AI_SUCCESS) << exporter.GetErrorString();
+    auto fbx = test::readText(folder / "tet.fbx");
+
+    const auto asWritten = readGeometryFile(folder / "tet.fbx");
+    ASSERT_TRUE(asWritten.ok()) << asWritten.problem;
+    expectBounds(*asWritten.geometry, {0, 0, 0}, {10, 10, 10});  // 1 cm
+    EXPECT_EQ(asWritten.geometry->notes.at(0), "units: FBX: 1.000000 cm per unit, up +y, front +z, right +x");
+
+    const auto set = [&](const std::string& name, const std::string& type, const std::string& value) {
+        const std::string key = "P: \"" + name + "\", \"" + type + "\"";
+        const auto at = fbx.find(key);
+        ASSERT_NE(at, std::string::npos) << name;
+        const auto end = fbx.find('\n', at);
+        fbx.replace(at, end - at, key + (type == "int" ? ", \"Integer\", \"\", " : ", \"Number\", \"\", ") + value);
+    };
+    set("UnitScaleFactor", "double", "2.54");
+    set("UpAxis", "int", "2");
+    set("FrontAxis", "int", "1");
+    set("FrontAxisSign", "int", "-1");
+    std::ofstream(folder / "max.fbx") << fbx;
+    const auto zUp = readGeometryFile(folder / "max.fbx");
+    ASSERT_TRUE(zUp.ok()) << zUp.problem;
+    // The file's (0, 0, 1) is 25.4 mm up; its (0, 1, 0) lies 25.4 mm behind (front is -y).
+    expectBounds(*zUp.geometry, {0, 0, -25.4f}, {25.4f, 25.4f, 0});
+    EXPECT_TRUE(zUp.geometry->meshes.at(0).starVertex);  // a rotation: the winding stays outward
+}
+
+// X3D and 3DS files as Assimp's exporters write the tetrahedron: X3D is metres, 3DS has no units.
+TEST_F(GeometryImport, X3dIsMetresAnd3dsIsRead)
+{
+    std::ofstream(folder / "tet.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n";
+    Assimp::Importer importer;
+    const aiScene* scene = importer.ReadFile((folder / "tet.obj").string(), 0);
+    ASSERT_NE(scene, nullptr);
+    Assimp::Exporter exporter;
+    ASSERT_EQ(exporter.Export(scene, "x3d", (folder / "tet.x3d").string()), AI_SUCCESS) << exporter.GetErrorString();
+    ASSERT_EQ(exporter.Export(scene, "3ds", (folder / "tet.3ds").string()), AI_SUCCESS) << exporter.GetErrorString();
+    const auto x3d = readGeometryFile(folder / "tet.x3d");
+    ASSERT_TRUE(x3d.ok()) << x3d.problem;
+    EXPECT_EQ(x3d.geometry->triangleCount(), 4u);
+    expectBounds(*x3d.geometry, {0, 0, 0}, {1000, 1000, 1000});
+    const auto max = readGeometryFile(folder / "tet.3ds");
+    ASSERT_TRUE(max.ok()) << max.problem;
+    EXPECT_EQ(max.geometry->triangleCount(), 4u);
+    EXPECT_EQ(max.geometry->vertexCount(), 4u);
+    EXPECT_FLOAT_EQ(max.geometry->bounds.sizes().maxCoeff(), 1.0f);  // millimetres as they are
 }
 
 TEST(GeometryFrame, FbxCountsCentimetresTimesUnitScaleFactor)
