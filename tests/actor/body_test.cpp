@@ -179,9 +179,14 @@ TEST(ActorMapping, RefusesMistakesAtTheirLineAndColumn)
     EXPECT_EQ(refusedMapping("limits.json", "\"limits\": [-0.2618, 0.2618]}", "\"limits\": [0.2618, -0.2618]}"),
               "limits.json:17:66: error: \"limits\" has its lower limit above its upper one");
     EXPECT_EQ(refusedMapping("role.json", "\"vt5\": \"Spine2\"", "\"vt5\": \"Spine9\""),
-              "role.json:1:1: error: role vt5 names 'Spine9', which the skeleton does not have");
+              "role.json:9:43: error: role vt5 names 'Spine9', which the skeleton does not have");
     EXPECT_EQ(refusedMapping("parent.json", "\"parent\": \"Head\"", "\"parent\": \"Hat\""),
               "parent.json:88:5: error: joint 'HeadTop' hangs under 'Hat', which the skeleton does not have");
+    EXPECT_EQ(refusedMapping("top.json", "\"top\": \"HeadTop\"", "\"top\": \"Hat\""),
+              "top.json:8:10: error: the top of the head \"Hat\" is not a joint of the skeleton");
+    EXPECT_EQ(refusedMapping("wrist.json", "\"wrist\": [\"LeftHand\"", "\"wrist\": [\"LeftPaw\""),
+              "wrist.json:9:237: error: role wrist names 'LeftPaw', which the skeleton does not have (the fingers hang "
+              "under it)");
     EXPECT_EQ(refusedMapping("key.json", "\"top\": \"HeadTop\",", "\"top\": \"HeadTop\", \"tail\": 1,"),
               "key.json:8:21: error: unknown key 'tail' in the mapping; expected format, version, name, description, "
               "bvh, height_mm, top, roles, hand_frame, joints, extra_joints, fingers");

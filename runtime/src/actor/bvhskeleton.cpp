@@ -182,6 +182,13 @@ std::optional<ActorBody> buildBody(const bvh::Clip& clip, const ActorMapping& ma
     for (const auto& extra : mapping.extras)
         addExtra(extra, extra.name, extra.parent, false);
     for (int side = 0; side < 2; ++side) {
+        if (!mapping.fingers.empty() && find(mapping.wrist[at(side)]) < 0) {
+            const auto written = mapping.roleLocations.find("wrist");
+            sink.error(written == mapping.roleLocations.end() ? SourceLocation{1, 1} : written->second,
+                       "role wrist names '" + mapping.wrist[at(side)] + "', which the skeleton does not have (the " +
+                           "fingers hang under it)");
+            continue;
+        }
         const auto& prefix = mapping.fingerPrefix[at(side)];
         for (const auto& finger : mapping.fingers)
             addExtra(finger, prefix + finger.name,
@@ -198,7 +205,7 @@ std::optional<ActorBody> buildBody(const bvh::Clip& clip, const ActorMapping& ma
     }
     const int top = find(mapping.top);
     if (top < 0) {
-        sink.error({1, 1}, "the top of the head \"" + mapping.top + "\" is not a joint of the skeleton");
+        sink.error(mapping.topLocation, "the top of the head \"" + mapping.top + "\" is not a joint of the skeleton");
         return std::nullopt;
     }
     double lowest = 0;
@@ -206,7 +213,7 @@ std::optional<ActorBody> buildBody(const bvh::Clip& clip, const ActorMapping& ma
         lowest = std::min(lowest, frame.translation().y());
     const double span = rest[at(top)].translation().y() - lowest;
     if (!(span > 0)) {
-        sink.error({1, 1}, "the top of the head \"" + mapping.top + "\" is not above the lowest joint");
+        sink.error(mapping.topLocation, "the top of the head \"" + mapping.top + "\" is not above the lowest joint");
         return std::nullopt;
     }
 
@@ -230,8 +237,11 @@ std::optional<ActorBody> buildBody(const bvh::Clip& clip, const ActorMapping& ma
         if (name.empty())
             return -1;
         const int j = body.skeleton.find(name);
-        if (j < 0)
-            sink.error({1, 1}, "role " + std::string(what) + " names '" + name + "', which the skeleton does not have");
+        if (j < 0) {
+            const auto written = mapping.roleLocations.find(what);
+            sink.error(written == mapping.roleLocations.end() ? SourceLocation{1, 1} : written->second,
+                       "role " + std::string(what) + " names '" + name + "', which the skeleton does not have");
+        }
         return j;
     };
     roles.spineBase = role(mapping.spineBase, "spine_base");

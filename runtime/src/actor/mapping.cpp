@@ -132,8 +132,10 @@ void MappingReader::roles(NodeId object, ActorMapping& m)
     f_.known(object, "\"roles\"", {"spine_base", "vt5", "vc8", "neck", "head", "clavicle", "shoulder", "elbow", "wrist",
                                    "hip", "knee", "ankle", "toe"});
     const auto one = [&](std::string_view key, std::string& out) {
-        if (const auto n = f_.document().member(object, key); n != noNode)
+        if (const auto n = f_.document().member(object, key); n != noNode) {
             f_.string(n, out, "role \"" + std::string(key) + "\"");
+            m.roleLocations[std::string(key)] = f_[n].location;
+        }
     };
     one("spine_base", m.spineBase);
     one("vt5", m.vt5);
@@ -141,8 +143,10 @@ void MappingReader::roles(NodeId object, ActorMapping& m)
     one("neck", m.neck);
     one("head", m.head);
     const auto two = [&](std::string_view key, std::array<std::string, 2>& out) {
-        if (const auto n = f_.document().member(object, key); n != noNode)
+        if (const auto n = f_.document().member(object, key); n != noNode) {
             sides(n, out, "role \"" + std::string(key) + "\"");
+            m.roleLocations[std::string(key)] = f_[n].location;
+        }
     };
     two("clavicle", m.clavicle);
     two("shoulder", m.shoulder);
@@ -173,8 +177,10 @@ std::optional<ActorMapping> MappingReader::read(const std::filesystem::path& fil
     if (const auto n = f_.require(root, "height_mm", "the mapping");
         n != noNode && f_.number(n, m.heightMm, "\"height_mm\"") && !(m.heightMm >= 100 && m.heightMm <= 10000))
         f_.error(n, "\"height_mm\" must be from 100 to 10000 millimetres");
-    if (const auto n = f_.require(root, "top", "the mapping"); n != noNode)
+    if (const auto n = f_.require(root, "top", "the mapping"); n != noNode) {
         f_.string(n, m.top, "\"top\"");
+        m.topLocation = f_[n].location;
+    }
     if (const auto n = f_.require(root, "roles", "the mapping"); n != noNode)
         roles(n, m);
     if (const auto n = f_.document().member(root, "hand_frame"); n != noNode && f_.isObject(n, "\"hand_frame\"")) {

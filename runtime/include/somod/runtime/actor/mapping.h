@@ -8,6 +8,7 @@
 
 #include <array>
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -68,6 +69,10 @@ struct ActorMapping {
     // Roles: joint names, empty where the skeleton has none. [0] left, [1] right.
     std::string spineBase, vt5, vc8, neck, head;
     std::array<std::string, 2> clavicle, shoulder, elbow, wrist, hip, knee, ankle, toe;
+
+    // Where each role's joint name and the top's name are written ("wrist" holds the left's).
+    std::map<std::string, SourceLocation, std::less<>> roleLocations;
+    SourceLocation topLocation;
 
     const MappedJoint* joint(std::string_view jointName) const;
 };
