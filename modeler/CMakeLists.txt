@@ -38,6 +38,7 @@ target_sources(somod_editor PRIVATE
   view/manipulator.cpp
   view/objectscene.cpp
   view/objectview.cpp
+  view/objectviewedits.cpp
   view/orbitcamera.cpp
   view/partgeometry.cpp
   view/picking.cpp

@@ -3,7 +3,10 @@
 #include <Qt3DCore/QEntity>
 #include <Qt3DCore/QTransform>
 #include <Qt3DExtras/QPhongMaterial>
+#include <Qt3DRender/QEffect>
 #include <Qt3DRender/QGeometryRenderer>
+#include <Qt3DRender/QMaterial>
+#include <Qt3DRender/QParameter>
 
 #include "picking.h"
 #include "qt3dmeshes.h"
@@ -22,6 +25,14 @@ const QColor rightHandColor(200, 150, 200);
 ObjectScene::ObjectScene(Qt3DCore::QEntity* root, PartGeometry& geometry) : root_(root), geometry_(geometry)
 {
     arrow_ = makeShape(arrowMesh(400, positionColor));
+    phong_ = new Qt3DExtras::QPhongMaterial(root_);
+    phong_->setShininess(40);
+    phong_->setSpecular(QColor(40, 40, 40));
+}
+
+QColor SceneItem::colorOf(std::size_t piece) const
+{
+    return diffuse[piece]->value().value<QColor>();
 }
 
 ObjectScene::~ObjectScene() = default;
@@ -59,15 +70,17 @@ void ObjectScene::add(const ItemId& id, int instance, const SharedShape& shape)
         auto* piece = item.entity;
         if (shape->meshes.size() > 1)
             piece = new Qt3DCore::QEntity(item.entity);
-        // A material of its own: materials shared between entities left all but the first
-        // entity undrawn with Qt 6.4's OpenGL renderer.
-        auto* material = new Qt3DExtras::QPhongMaterial(piece);
-        material->setShininess(40);
-        material->setSpecular(QColor(40, 40, 40));
+        // A material of its own (materials shared between entities left all but the first
+        // entity undrawn with Qt 6.4's OpenGL renderer) on the shared Phong effect.
+        auto* material = new Qt3DRender::QMaterial(piece);
+        material->setEffect(phong_->effect());
+        item.diffuse.push_back(new Qt3DRender::QParameter(QStringLiteral("kd"), QColor(), material));
+        item.ambient.push_back(new Qt3DRender::QParameter(QStringLiteral("ka"), QColor(), material));
+        material->addParameter(item.diffuse.back());
+        material->addParameter(item.ambient.back());
         piece->addComponent(rendererOf(mesh));
         piece->addComponent(material);
         item.pieces.push_back(piece);
-        item.materials.push_back(material);
     }
     applyColor(item, false);
     items_.push_back(item);
@@ -146,16 +159,15 @@ void ObjectScene::preview(const ItemId& id, const QMatrix4x4& world)
 
 void ObjectScene::applyColor(SceneItem& item, bool highlighted)
 {
-    for (std::size_t m = 0; m < item.materials.size(); ++m) {
+    for (std::size_t m = 0; m < item.diffuse.size(); ++m) {
         const QColor own = item.shape->meshes[m]->color;
         // The selection keeps a trace of its own colour, so that a part's materials still read.
         const QColor base = highlighted ? QColor::fromRgbF(0.6f * highlightColor().redF() + 0.4f * own.redF(),
                                                            0.6f * highlightColor().greenF() + 0.4f * own.greenF(),
                                                            0.6f * highlightColor().blueF() + 0.4f * own.blueF())
                                         : own;
-        item.materials[m]->setDiffuse(base);
-        item.materials[m]->setAmbient(
-            QColor::fromRgbF(base.redF() * 0.35f, base.greenF() * 0.35f, base.blueF() * 0.35f));
+        item.diffuse[m]->setValue(base);
+        item.ambient[m]->setValue(QColor::fromRgbF(base.redF() * 0.35f, base.greenF() * 0.35f, base.blueF() * 0.35f));
     }
 }
 

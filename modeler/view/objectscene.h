@@ -21,7 +21,8 @@ class QPhongMaterial;
 }
 namespace Qt3DRender {
 class QGeometryRenderer;
-}
+class QParameter;
+}  // namespace Qt3DRender
 
 namespace somod::view {
 
@@ -41,7 +42,10 @@ struct SceneItem {
     Qt3DCore::QEntity* entity = nullptr;
     Qt3DCore::QTransform* transform = nullptr;
     std::vector<Qt3DCore::QEntity*> pieces;               // one per mesh of the shape
-    std::vector<Qt3DExtras::QPhongMaterial*> materials;  // one per piece
+    // Each piece's colour: its material's Phong parameters (the effect is shared).
+    std::vector<Qt3DRender::QParameter*> diffuse;
+    std::vector<Qt3DRender::QParameter*> ambient;
+    QColor colorOf(std::size_t piece) const;
 };
 
 // The Qt3D entities of a smart object: parts in their hierarchy with their matrices and
@@ -83,6 +87,9 @@ private:
 
     Qt3DCore::QEntity* root_;
     Qt3DCore::QEntity* itemsRoot_ = nullptr;
+    // Its effect is every item's: a Phong material of its own per entity would bring twenty
+    // nodes (effect, techniques, passes, shaders) each.
+    Qt3DExtras::QPhongMaterial* phong_ = nullptr;
     PartGeometry& geometry_;
     std::map<const RenderMesh*, std::pair<SharedMesh, Qt3DRender::QGeometryRenderer*>> renderers_;
     std::map<int, SharedShape> hands_;

@@ -25,3 +25,11 @@ target_link_libraries(bench_starvertex PRIVATE somod_bench_support OpenMeshCore 
 find_package(orocos_kdl REQUIRED CONFIG)
 add_executable(bench_ik bench_ik.cpp)
 target_link_libraries(bench_ik PRIVATE somod_bench_support somod::runtime ${orocos_kdl_LIBRARIES} somod::options)
+
+# The 3D view: opening the desk to its first frame, and frames with 100 desks (docs/view.md).
+if(SOMOD_BUILD_GUI)
+  find_package(Qt6 6.4 REQUIRED COMPONENTS 3DLogic)
+  add_executable(bench_view bench_view.cpp)
+  target_link_libraries(bench_view PRIVATE somod_bench_support somod_editor Qt6::3DLogic somod::options)
+  target_compile_definitions(bench_view PRIVATE SOMOD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()

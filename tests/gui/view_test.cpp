@@ -9,7 +9,6 @@
 #include <QTemporaryDir>
 #include <QTest>
 #include <QWindow>
-#include <Qt3DExtras/QPhongMaterial>
 
 #include "document.h"
 #include "guitest.h"
@@ -138,8 +137,8 @@ private slots:
         QVERIFY(view_->scene().highlight() == (ItemId{FeatureKind::Part, 1}));
         const auto* item = view_->scene().find({FeatureKind::Part, 1});
         QVERIFY(item);
-        QVERIFY(orangeish(item->materials.front()->diffuse().rgb()));
-        QVERIFY(!orangeish(view_->scene().find({FeatureKind::Part, 0})->materials.front()->diffuse().rgb()));
+        QVERIFY(orangeish(item->colorOf(0).rgb()));
+        QVERIFY(!orangeish(view_->scene().find({FeatureKind::Part, 0})->colorOf(0).rgb()));
         view_->frameSelection();
         const auto point = visiblePointOf({FeatureKind::Part, 1});
         QVERIFY(point);
