@@ -11,6 +11,7 @@
 #include "ik_support.h"
 #include "somod/runtime/actor/humanoid.h"
 #include "somod/runtime/actor/ik.h"
+#include "somod/runtime/actor/pushaction.h"
 
 using namespace somod::runtime::actor;
 using somod::test::angleBetween;
@@ -210,4 +211,24 @@ TEST(IkSolver, SolvingAllocatesNothing)
     solver.task(0).target.translation() += Eigen::Vector3d(5, 0, 0);
     solver.solve(pose);
     EXPECT_EQ(allocations.load() - before, 0);
+}
+
+TEST(IkSolver, APushActionFrameAllocatesNothing)
+{
+    // The push action's per-frame work (the solves, the look, the hand) once started.
+    Arm arm;
+    PushAction push(arm.human.skeleton, arm.human.roles);
+    Pose pose = arm.human.skeleton.restPose();
+    Eigen::Isometry3d target = arm.hand(pose);
+    target.translation() += Eigen::Vector3d(-50, 300, 350);
+    push.look(target.translation());
+    push.start(pose, 1, target);
+    push.step(pose, target);
+    const long before = allocations.load();
+    for (int frame = 0; frame < 40; ++frame) {
+        target.translation().z() += 2;
+        push.step(pose, target);
+    }
+    EXPECT_EQ(allocations.load() - before, 0);
+    EXPECT_EQ(push.phase(), PushPhase::Following);
 }

@@ -60,8 +60,6 @@ void IkSolver::configure(std::vector<int> dofs, std::vector<IkTask> tasks, RootH
     dofs.erase(std::unique(dofs.begin(), dofs.end()), dofs.end());
     root_ = root;
     variables_ = static_cast<int>(dofs.size()) + (root.enabled ? 1 : 0);
-    if (variables_ > maxVariables)
-        throw std::invalid_argument("the IK solver takes at most 48 variables");
     for (const IkTask& task : tasks)
         if (task.joint < 0 || task.joint >= s.jointCount())
             throw std::invalid_argument("an IK task names a joint the skeleton does not have");
@@ -89,8 +87,6 @@ void IkSolver::configure(std::vector<int> dofs, std::vector<IkTask> tasks, RootH
         ++level.taskCount;
         level.required = level.required || tasks_[k].required;
         level.rows += taskRows(tasks_[k].kind);
-        if (level.rows > maxLevelRows)
-            throw std::invalid_argument("an IK priority level has more than 24 rows");
     }
 
     // The links: every ancestor of a task's joint, in skeleton order (parents first).
@@ -135,13 +131,19 @@ void IkSolver::configure(std::vector<int> dofs, std::vector<IkTask> tasks, RootH
         upper_[variables_ - 1] = root_.upper / rootScale;
     }
     active_.assign(at(variables_), 1);
-    int basisRows = 0;
-    for (std::size_t l = 0; l + 1 < levels_.size(); ++l)
-        basisRows += levels_[l].rows;
-    if (basisRows > maxBasisRows)
-        throw std::invalid_argument("the IK solver's priority levels above the last hold more than 48 rows");
+    int basisRows = 0, levelRows = 1;
+    for (std::size_t l = 0; l < levels_.size(); ++l) {
+        if (l + 1 < levels_.size())
+            basisRows += levels_[l].rows;
+        levelRows = std::max(levelRows, levels_[l].rows);
+    }
     basis_.resize(std::max(basisRows, 1), variables_);
-    fixed_.resize(variables_);
+    projected_.resize(levelRows, variables_);
+    gram_.resize(levelRows, levelRows);
+    factor_.resize(levelRows, levelRows);
+    residual_.resize(levelRows);
+    for (VectorN* v : {&step_, &contribution_, &fixed_, &moved_})
+        v->resize(variables_);
 
     // How each DOF turns: about a signed coordinate axis of its joint (most do), or another.
     dofTurn_.assign(at(s.dofCount()), 0);
@@ -338,7 +340,7 @@ void IkSolver::solveStep(VectorN& step, double postureGain)
         for (std::size_t l = 0; l < levels_.size(); ++l) {
             const MatrixRN& j = jacobians_[l];
             const Eigen::Index m = j.rows();
-            projected_ = j;
+            projected_.topRows(m) = j;
             for (Eigen::Index v = 0; v < n; ++v)
                 if (!active_[at(static_cast<int>(v))])
                     projected_.col(v).setZero();
@@ -346,12 +348,10 @@ void IkSolver::solveStep(VectorN& step, double postureGain)
                 for (Eigen::Index k = 0; k < rows; ++k)
                     projected_.row(i) -= j.row(i).dot(basis_.row(k)) * basis_.row(k);
             moved_ = step + fixed_;
-            residual_.resize(m);
-            gram_.resize(m, m);
             for (Eigen::Index i = 0; i < m; ++i)
                 residual_[i] = errors_[l][i] - j.row(i).dot(moved_.transpose());
             if (!levels_[l].required)
-                residual_ *= postureGain;
+                residual_.head(m) *= postureGain;
             double largest = 0;
             for (Eigen::Index i = 0; i < m; ++i)
                 for (Eigen::Index k = 0; k <= i; ++k) {
@@ -364,8 +364,8 @@ void IkSolver::solveStep(VectorN& step, double postureGain)
             // 1 / (2 * damping per mm) radians however singular the Jacobian, and close to the
             // target the step is nearly Gauss-Newton's, so the last millimetre takes one step.
             const double lambda = std::clamp(options_.dampingPerMm * errors_[l].norm(), 1e-3, options_.damping);
-            factor_ = gram_;
-            factor_.diagonal().array() += lambda * lambda;
+            factor_.topLeftCorner(m, m) = gram_.topLeftCorner(m, m);
+            factor_.topLeftCorner(m, m).diagonal().array() += lambda * lambda;
             cholesky(factor_, m);
             // y = (X X^T + lambda^2)^-1 residual, then the contribution X^T y.
             for (Eigen::Index i = 0; i < m; ++i) {
@@ -394,8 +394,8 @@ void IkSolver::solveStep(VectorN& step, double postureGain)
             }
             step.noalias() += contribution_ / ratio;
             if (l + 1 < levels_.size()) {
-                factor_ = gram_;
-                factor_.diagonal().array() += epsilon;
+                factor_.topLeftCorner(m, m) = gram_.topLeftCorner(m, m);
+                factor_.topLeftCorner(m, m).diagonal().array() += epsilon;
                 cholesky(factor_, m);
                 for (Eigen::Index i = 0; i < m; ++i) {
                     auto row = basis_.row(rows + i);
@@ -436,7 +436,7 @@ IkResult IkSolver::solve(Pose& pose)
         angles_[variables_ - 1] = height / rootScale;
     }
     IkResult result;
-    VectorN step(variables_);
+    VectorN& step = step_;
     for (;;) {
         forward(pose, height);
         result.positionError = 0;

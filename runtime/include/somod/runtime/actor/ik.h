@@ -74,14 +74,10 @@ struct IkResult {
 
 class IkSolver {
 public:
-    static constexpr int maxVariables = 48;
-    static constexpr int maxLevelRows = 24;
-    static constexpr int maxBasisRows = 48;
-
     explicit IkSolver(const Skeleton& skeleton);
 
     // The problem: the DOFs that move (others keep the pose's angles), the tasks, the root.
-    // Throws std::invalid_argument for a bad DOF or joint, too many variables or rows.
+    // Throws std::invalid_argument for a bad DOF or joint. Sizes every buffer solve() uses.
     void configure(std::vector<int> dofs, std::vector<IkTask> tasks, RootHeight root = {});
     // The tasks in the order given to configure(); change targets between solves, not kinds
     // or joints.
@@ -99,10 +95,11 @@ public:
     Eigen::Isometry3d effector(int i) const;
 
 private:
-    using MatrixRN = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor, maxLevelRows, maxVariables>;
-    using MatrixRR = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, maxLevelRows, maxLevelRows>;
-    using VectorN = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, maxVariables, 1>;
-    using VectorR = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, maxLevelRows, 1>;
+    // Row-major: every product in solveStep runs along contiguous rows. Sized by configure().
+    using MatrixRN = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+    using MatrixRR = Eigen::MatrixXd;
+    using VectorN = Eigen::VectorXd;
+    using VectorR = Eigen::VectorXd;
 
     struct Link {
         int joint;       // in the skeleton
@@ -143,15 +140,14 @@ private:
     std::vector<VectorR> errors_;
     VectorN angles_, lower_, upper_;
     std::vector<std::uint8_t> active_;
-    using MatrixBN = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor, maxBasisRows, maxVariables>;
     std::vector<std::int8_t> dofTurn_;        // per skeleton DOF: +-1..3 for a signed x, y, z axis, 0 another
     std::vector<Eigen::Matrix3d> restRotation_;  // per link
     std::vector<std::uint8_t> restIdentity_;     // per link: whether its rest rotation is the identity
-    MatrixBN basis_;
+    MatrixRN basis_;
     MatrixRN projected_;
     MatrixRR gram_, factor_;
     VectorR residual_;
-    VectorN contribution_, fixed_, moved_;
+    VectorN step_, contribution_, fixed_, moved_;
     Eigen::Matrix3d rootRotation_;
     Eigen::Vector3d rootOrigin_;
 };
