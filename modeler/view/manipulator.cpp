@@ -137,7 +137,8 @@ std::optional<int> Manipulator::handleAt(const OrbitCamera& camera, const QPoint
 void Manipulator::beginDrag(int axis, const OrbitCamera&, const QPointF& pixel)
 {
     dragAxis_ = axis;
-    dragStart_ = pixel;
+    dragStart_ = dragLast_ = pixel;
+    turned_ = 0;
 }
 
 double Manipulator::snapped(double value, double step) const
@@ -145,7 +146,7 @@ double Manipulator::snapped(double value, double step) const
     return snap && step > 0 ? std::round(value / step) * step : value;
 }
 
-Displacement Manipulator::drag(const OrbitCamera& camera, const QPointF& pixel) const
+Displacement Manipulator::drag(const OrbitCamera& camera, const QPointF& pixel)
 {
     Displacement d;
     if (!dragAxis_)
@@ -168,11 +169,14 @@ Displacement Manipulator::drag(const OrbitCamera& camera, const QPointF& pixel) 
     }
     d.type = Displacement::Type::Rotate;
     const auto angleOf = [&](const QPointF& p) { return std::atan2(-(p.y() - c.y()), p.x() - c.x()); };
-    double turn = qRadiansToDegrees(angleOf(pixel) - angleOf(dragStart_));
-    while (turn > 180)
-        turn -= 360;
-    while (turn < -180)
-        turn += 360;
+    double step = qRadiansToDegrees(angleOf(pixel) - angleOf(dragLast_));
+    while (step > 180)
+        step -= 360;
+    while (step < -180)
+        step += 360;
+    turned_ += step;
+    dragLast_ = pixel;
+    double turn = turned_;
     // Counter-clockwise on the screen turns positively about an axis towards the eye.
     if (QVector3D::dotProduct(axisVectors[a], camera.eye() - center_) < 0)
         turn = -turn;

@@ -45,8 +45,9 @@ public:
     QPointF handlePoint(const OrbitCamera& camera, int axis) const;
 
     void beginDrag(int axis, const OrbitCamera& camera, const QPointF& pixel);
-    // The displacement from the start of the drag to `pixel`.
-    Displacement drag(const OrbitCamera& camera, const QPointF& pixel) const;
+    // The displacement from the start of the drag to `pixel`; a turn adds up as the mouse
+    // goes round, so one drag may turn more than half a turn.
+    Displacement drag(const OrbitCamera& camera, const QPointF& pixel);
     bool dragging() const { return dragAxis_.has_value(); }
     void endDrag() { dragAxis_.reset(); }
 
@@ -64,6 +65,8 @@ private:
     Qt3DCore::QEntity* root_ = nullptr;
     std::optional<int> dragAxis_;
     QPointF dragStart_;
+    QPointF dragLast_;
+    double turned_ = 0;  // degrees on the screen since the drag began, unsnapped
 };
 
 }  // namespace somod::view
