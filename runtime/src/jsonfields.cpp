@@ -3,7 +3,6 @@
 #include <algorithm>
 
 #include "somod/common/numbers.h"
-#include "somod/formats/fileio.h"
 
 namespace somod::runtime::detail {
 
@@ -118,13 +117,8 @@ bool JsonFields::header(std::string_view format, int version)
     return true;
 }
 
-bool loadJson(const std::filesystem::path& file, std::string& bytes, json::Document& document, DiagnosticSink& sink)
+bool parseJson(std::string_view bytes, json::Document& document, DiagnosticSink& sink)
 {
-    std::string error;
-    if (!readFile(file, bytes, error)) {
-        sink.error({}, error);
-        return false;
-    }
     if (bytes.find_first_not_of(" \t\r\n") == std::string::npos) {
         sink.error({1, 1}, "the file is empty");
         return false;

@@ -46,8 +46,8 @@ private:
     DiagnosticSink& sink_;
 };
 
-// Reads and parses a JSON file into `document` (which refers to `bytes`); false with
-// diagnostics in `sink` when it cannot be read, is empty or is not JSON.
-bool loadJson(const std::filesystem::path& file, std::string& bytes, json::Document& document, DiagnosticSink& sink);
+// Parses JSON text into `document` (which refers to `bytes`); false with diagnostics in
+// `sink` when it is empty, is not JSON or does not hold an object.
+bool parseJson(std::string_view bytes, json::Document& document, DiagnosticSink& sink);
 
 }  // namespace somod::runtime::detail

@@ -1,15 +1,25 @@
 #include "somod/runtime/actor/hand.h"
 
 #include "../jsonfields.h"
+#include "somod/formats/fileio.h"
 #include "somod/runtime/actor/bvhskeleton.h"
 
 namespace somod::runtime::actor {
 
 std::optional<HandShape> readHandShape(const std::filesystem::path& file, DiagnosticSink& sink)
 {
-    std::string bytes;
+    std::string bytes, error;
+    if (!readFile(file, bytes, error)) {
+        sink.error({}, error);
+        return std::nullopt;
+    }
+    return parseHandShape(bytes, file, sink);
+}
+
+std::optional<HandShape> parseHandShape(std::string_view bytes, const std::filesystem::path& file, DiagnosticSink& sink)
+{
     json::Document document;
-    if (!runtime::detail::loadJson(file, bytes, document, sink))
+    if (!runtime::detail::parseJson(bytes, document, sink))
         return std::nullopt;
     runtime::detail::JsonFields f(document, sink);
     const auto root = f.root();

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "../jsonfields.h"
+#include "somod/formats/fileio.h"
 
 namespace somod::runtime::actor {
 namespace {
@@ -220,9 +221,18 @@ Eigen::Vector3d mirroredAxis(const Eigen::Vector3d& axis) { return {axis.x(), -a
 
 std::optional<ActorMapping> readMapping(const std::filesystem::path& file, DiagnosticSink& sink)
 {
-    std::string bytes;
+    std::string bytes, error;
+    if (!readFile(file, bytes, error)) {
+        sink.error({}, error);
+        return std::nullopt;
+    }
+    return parseMapping(bytes, file, sink);
+}
+
+std::optional<ActorMapping> parseMapping(std::string_view bytes, const std::filesystem::path& file, DiagnosticSink& sink)
+{
     json::Document document;
-    if (!runtime::detail::loadJson(file, bytes, document, sink))
+    if (!runtime::detail::parseJson(bytes, document, sink))
         return std::nullopt;
     return MappingReader(document, sink).read(file);
 }

@@ -4,6 +4,7 @@
 #include <cstdlib>
 
 #include "../jsonfields.h"
+#include "somod/formats/fileio.h"
 
 namespace somod::runtime::actor {
 namespace {
@@ -49,9 +50,18 @@ void scan(const std::filesystem::path& folder, std::vector<Item>& out, std::vect
 
 std::optional<ActionAlgorithm> readActionAlgorithm(const std::filesystem::path& file, DiagnosticSink& sink)
 {
-    std::string bytes;
+    std::string bytes, error;
+    if (!readFile(file, bytes, error)) {
+        sink.error({}, error);
+        return std::nullopt;
+    }
+    return parseActionAlgorithm(bytes, file, sink);
+}
+
+std::optional<ActionAlgorithm> parseActionAlgorithm(std::string_view bytes, const std::filesystem::path& file, DiagnosticSink& sink)
+{
     json::Document document;
-    if (!runtime::detail::loadJson(file, bytes, document, sink))
+    if (!runtime::detail::parseJson(bytes, document, sink))
         return std::nullopt;
     runtime::detail::JsonFields f(document, sink);
     const auto root = f.root();

@@ -29,6 +29,7 @@ struct HandShape {
 };
 
 std::optional<HandShape> readHandShape(const std::filesystem::path& file, DiagnosticSink& sink);
+std::optional<HandShape> parseHandShape(std::string_view bytes, const std::filesystem::path& file, DiagnosticSink& sink);
 
 // The finger angles of `side` (0 left, 1 right) moved from what `angles` holds towards
 // `shape` by `t` (0 keeps them, 1 reaches the shape): the thesis' hand action. Finger DOFs

@@ -79,6 +79,8 @@ struct ActorMapping {
 
 // Reads a mapping; every mistake is reported at its line and column.
 std::optional<ActorMapping> readMapping(const std::filesystem::path& file, DiagnosticSink& sink);
+// The same for bytes already read (`file` names them and is where the BVH is looked for).
+std::optional<ActorMapping> parseMapping(std::string_view bytes, const std::filesystem::path& file, DiagnosticSink& sink);
 
 // The mirror image of a finger DOF's axis (x negated): the same angle moves the other hand
 // in the mirrored way.

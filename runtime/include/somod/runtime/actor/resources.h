@@ -27,6 +27,8 @@ struct ActionAlgorithm {
 };
 
 std::optional<ActionAlgorithm> readActionAlgorithm(const std::filesystem::path& file, DiagnosticSink& sink);
+std::optional<ActionAlgorithm> parseActionAlgorithm(std::string_view bytes, const std::filesystem::path& file,
+                                                    DiagnosticSink& sink);
 
 struct ActorResources {
     std::vector<HandShape> hands;          // sorted by name
