@@ -181,6 +181,20 @@ bool PushAction::step(Pose& pose, const Eigen::Isometry3d& target)
         handTask.target = desired_;
     }
     lastTarget_ = target;
+    // Following, warm start from where the last two frames point: a part moves smoothly, so
+    // the extrapolated angles start closer than the last ones (a frame then takes about one
+    // iteration instead of two). The limits still hold: solve() clamps its start. Not while
+    // reaching (it changes which posture the reach ends in) nor in knee flexion, where the
+    // column rests on its limits and the extrapolation overshoots them.
+    if (phase_ == PushPhase::Following && !kneeFlexion_) {
+        for (const int d : solver_.dofs()) {
+            const double now = pose.angles[d];
+            pose.angles[d] = 2 * now - previous_[d];
+            previous_[d] = now;
+        }
+    } else {
+        previous_ = pose.angles;
+    }
     lastSolve_ = solver_.solve(pose);
     if (kneeFlexion_)
         for (IkSolver& leg : legSolvers_) {

@@ -106,6 +106,7 @@ private:
     std::optional<Eigen::Vector3d> look_;
     bool lookReady_ = false;
     std::vector<Eigen::Isometry3d> world_;
+    Eigen::VectorXd previous_;  // the angles one frame back
 };
 
 }  // namespace somod::runtime::actor
