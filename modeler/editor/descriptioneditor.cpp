@@ -28,6 +28,8 @@ DescriptionEditor::DescriptionEditor(Document* document, QWidget* parent)
     texts_->horizontalHeader()->setStretchLastSection(true);
     auto* addText = new QPushButton(tr("Add text"));
     auto* removeText = new QPushButton(tr("Remove text"));
+    addText->setObjectName("descriptionAddText");
+    removeText->setObjectName("descriptionRemoveText");
     auto* form = new QFormLayout;
     form->addRow(tr("Name:"), name_);
     form->addRow(tr("Intent:"), intent_);

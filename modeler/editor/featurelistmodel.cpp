@@ -95,7 +95,7 @@ bool FeatureListModel::dropMimeData(const QMimeData* data, Qt::DropAction, int r
 void FeatureListModel::documentAboutToChange(const ChangeEvent& event)
 {
     if (event.type == ChangeEvent::Type::Reset) {
-        beginResetModel();
+        rowsBeforeReset_ = rowCount();  // decided in documentChanged
         return;
     }
     if (event.kind != kind_)
@@ -112,8 +112,19 @@ void FeatureListModel::documentAboutToChange(const ChangeEvent& event)
 
 void FeatureListModel::documentChanged(const ChangeEvent& event)
 {
+    // A rename with its references replaces the whole object, but the rows stay: the view keeps
+    // its current row (a model reset would leave the list with none while the editor still
+    // shows the feature). Nothing reads the model between the two signals, so a reset can
+    // still be announced here when the rows did change.
     if (event.type == ChangeEvent::Type::Reset) {
-        endResetModel();
+        if (rowCount() == rowsBeforeReset_) {
+            if (rowCount() > 0)
+                emit dataChanged(index(0), index(rowCount() - 1));
+        } else {
+            beginResetModel();
+            endResetModel();
+        }
+        rowsBeforeReset_ = -1;
         return;
     }
     if (event.kind != kind_)

@@ -29,6 +29,7 @@ private:
 
     Document* document_;
     FeatureKind kind_;
+    int rowsBeforeReset_ = -1;
 };
 
 }  // namespace somod::editor

@@ -34,3 +34,4 @@ somod_gui_test(mainwindow_test mainwindow_test.cpp)
 # The 3D view (modeler/view): templates drawn, picking, highlighting, manipulators, references.
 find_package(Qt6 6.4 REQUIRED COMPONENTS 3DCore 3DRender 3DExtras)
 somod_gui_test(view_test view_test.cpp)
+somod_gui_test(buildautodoor_test buildautodoor_test.cpp designer.cpp)
