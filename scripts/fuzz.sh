@@ -26,3 +26,4 @@ dict="" run fuzz_mesh_builder mesh tests/fuzz/mesh/*.bin
 dict="" run fuzz_scenario_reader scenario tests/scenarios/*.json
 dict="$PWD/tests/fuzz/bvh.dict" run fuzz_bvh_reader bvh resources/actors/*.bvh
 dict="" run fuzz_geometry geometry tests/fuzz/geometry/*.bin
+dict="" run fuzz_actor_files actor resources/actors/*.json resources/hands/*.json resources/actions/*.json

@@ -27,3 +27,10 @@ target_link_options(fuzz_bvh_reader PRIVATE -fsanitize=fuzzer)
 add_executable(fuzz_geometry fuzz_geometry.cpp)
 target_link_libraries(fuzz_geometry PRIVATE somod::geometry somod::options)
 target_link_options(fuzz_geometry PRIVATE -fsanitize=fuzzer)
+
+# The actor's data files (issue 4): the joint mapping (built into a body from the real walk),
+# hand shapes and action descriptions.
+add_executable(fuzz_actor_files fuzz_actor_files.cpp)
+target_link_libraries(fuzz_actor_files PRIVATE somod::runtime somod::options)
+target_link_options(fuzz_actor_files PRIVATE -fsanitize=fuzzer)
+target_compile_definitions(fuzz_actor_files PRIVATE SOMOD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
