@@ -13,7 +13,7 @@ int play(const Arguments& args)
     std::string tracePath;
     std::optional<std::int64_t> frames;
     bool trust = false;
-    auto actors = runtime::ScenarioPlayer::Actors::Kinematic;
+    auto actors = runtime::ScenarioPlayer::Actors::Articulated;
     for (std::size_t i = 0; i < args.size(); ++i) {
         const auto& arg = args[i];
         const auto value = [&]() -> std::optional<std::string> {

@@ -281,13 +281,24 @@ protected:
     std::filesystem::path folder;
 };
 
-// The state sotool prints is the expected file, and every trace line follows SPEC.md.
+// The state sotool prints with the kinematic actor is the expected file, byte for byte; with
+// the default, articulated, actor it is the same state, except the frame it ended at (a body
+// takes a frame or two longer over some gestures); and every trace line follows SPEC.md.
 TEST_P(PlayScenario, PrintsTheExpectedStateAndATraceOfSpecLines)
 {
     const auto scenario = scenarioFolder() / (GetParam() + ".json");
+    const auto expected = test::readText(scenarioFolder() / (GetParam() + ".expected.json"));
+    const auto kinematic = run("play --actor kinematic '" + scenario.string() + "'");
+    ASSERT_EQ(kinematic.exit, 0) << kinematic.err;
+    EXPECT_EQ(kinematic.out, expected);
     const auto result = run("play '" + scenario.string() + "' --trace trace.jsonl");
     ASSERT_EQ(result.exit, 0) << result.err;
-    EXPECT_EQ(result.out, test::readText(scenarioFolder() / (GetParam() + ".expected.json")));
+    auto state = Json::parse(result.out, nullptr, false);
+    auto expectedState = Json::parse(expected);
+    ASSERT_FALSE(state.is_discarded()) << result.out;
+    state.erase("frame");
+    expectedState.erase("frame");
+    EXPECT_EQ(state, expectedState) << result.out;
 
     std::ifstream trace(folder / "trace.jsonl");
     std::string text;
