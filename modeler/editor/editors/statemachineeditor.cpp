@@ -63,7 +63,6 @@ QTableWidget* createTable(const QStringList& headers)
     table->setSelectionBehavior(QAbstractItemView::SelectRows);
     table->setSelectionMode(QAbstractItemView::SingleSelection);
     table->setEditTriggers(QAbstractItemView::NoEditTriggers);
-    table->verticalHeader()->hide();
     table->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
     table->verticalHeader()->setDefaultSectionSize(NameChooser().sizeHint().height());
     table->setMinimumHeight(table->horizontalHeader()->sizeHint().height() +
@@ -277,9 +276,13 @@ void StateMachineEditor::rebuildTransitions(int count)
         }
 }
 
-// A click into a cell's widget does not make its row current; the focus does.
+// A click into a cell's widget does not make its row current; the focus does. The widget
+// covers its cell: the selected row's highlight shows in the row's number, not through the
+// widget's edges and arrows.
 void StateMachineEditor::watchFocus(QWidget* widget, int row, int column)
 {
+    widget->setAutoFillBackground(true);
+    widget->setBackgroundRole(QPalette::Base);
     QList<QWidget*> watched = widget->findChildren<QWidget*>();
     watched << widget;
     for (auto* w : watched) {
