@@ -449,6 +449,7 @@ void MainWindow::moveCurrent(int delta)
     moveFeature(document(), currentKind(), index, to);
     auto* view = featureList(currentKind());
     view->setCurrentIndex(view->model()->index(to, 0));
+    updateActions();  // Up and Down depend on where the feature is now
 }
 
 void MainWindow::updateTitle()

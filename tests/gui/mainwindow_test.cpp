@@ -49,10 +49,10 @@ private slots:
         window_->kindList()->setCurrentRow(static_cast<int>(FeatureKind::Gesture) + 1);
         QVERIFY(window_->currentKind() == FeatureKind::Gesture);
         QCOMPARE(window_->currentIndex(), 0);
-        // Live validation: the geometry files of the desk are not there, and pos_desk is unused.
+        // Live validation: the desk's geometry files are all there; pos_desk is unused.
         auto* panel = window_->diagnosticsPanel();
-        QCOMPARE(panel->topLevelItemCount(), 8);
-        QCOMPARE(panel->topLevelItem(0)->text(0), QString("part 'desk'"));
+        QCOMPARE(panel->topLevelItemCount(), 1);
+        QCOMPARE(panel->topLevelItem(0)->text(0), QString("position 'pos_desk'"));
         somod::guitest::screenshot(window_.get(), "mainwindow-desk");
     }
 

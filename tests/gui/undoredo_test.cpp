@@ -334,7 +334,6 @@ private:
         QVERIFY(d().moveDown());
         QCOMPARE(object().behaviors[2].name, first);
         QCOMPARE(window()->currentIndex(), 2);
-        QEXPECT_FAIL("", "MainWindow::moveCurrent does not update the list actions: Up stays disabled", Continue);
         QVERIFY(window()->moveUpAction()->isEnabled());
         QVERIFY(d().selectFeature(FeatureKind::Behavior, 0));  // which updates them
         QVERIFY(d().selectFeature(FeatureKind::Behavior, 2));
