@@ -5,8 +5,7 @@ include(GoogleTest)
 add_library(somod_test_support INTERFACE)
 target_include_directories(somod_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_compile_definitions(somod_test_support INTERFACE
-  SOMOD_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  SOMOD_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+  SOMOD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(somod_test_support INTERFACE GTest::gtest GTest::gtest_main somod::options)
 
 # somod_test(NAME LABEL SOURCES... [LIBS ...]): one GoogleTest program, its tests labelled.

@@ -1,4 +1,4 @@
-// Open Inventor files made by others (the Inventor Mentor's desk and lamp, shared/assets), read
+// Open Inventor files made by others (the Inventor Mentor's desk and lamp, tests/assets/inventor), read
 // through Coin: counts and bounds.
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 namespace somod {
 namespace {
 
-std::filesystem::path asset(const std::string& name) { return test::sharedDir() / "assets" / "inventor" / name; }
+std::filesystem::path asset(const std::string& name) { return test::sourceDir() / "tests" / "assets" / "inventor" / name; }
 
 // Numbers as Coin tessellates the files (cubes as 6 quads with a normal each, cylinders and
 // cones at the files' Complexity), with corners of one position and normal joined.

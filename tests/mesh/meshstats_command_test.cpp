@@ -133,8 +133,8 @@ TEST_F(MeshStatsCommand, SaysWhyAMeshIsNotAManifold)
 
 TEST_F(MeshStatsCommand, OpenInventorFilesAreNotReadByAssimp)
 {
-    // The original somod's part geometry (shared/assets/inventor): Assimp 5.2 has no reader for it.
-    std::filesystem::copy_file(test::sharedDir() / "assets" / "inventor" / "desk.iv", folder / "desk.iv");
+    // The original somod's part geometry (tests/assets/inventor, from ../shared/assets): Assimp 5.2 has no reader for it.
+    std::filesystem::copy_file(test::sourceDir() / "tests" / "assets" / "inventor" / "desk.iv", folder / "desk.iv");
     const auto result = run("desk.iv");
     EXPECT_EQ(result.exit, 1);
     EXPECT_EQ(result.out, "desk.iv:1:1: error: Assimp 5.2 has no reader for '.iv' files (Open Inventor; convert the "

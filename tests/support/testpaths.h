@@ -13,7 +13,6 @@
 namespace somod::test {
 
 inline std::filesystem::path sourceDir() { return SOMOD_SOURCE_DIR; }
-inline std::filesystem::path sharedDir() { return SOMOD_SHARED_DIR; }
 inline std::filesystem::path templatePath(const std::string& name)
 {
     return sourceDir() / "templates" / name / (name + ".so");
