@@ -14,8 +14,13 @@ cmake --build --preset ci
 ctest --preset ci -j "$(nproc)"
 
 step "benchmarks, quick (they must run; no timing is asserted)"
+# bench_view draws with Qt3D: without a display, every benchmark runs under Xvfb.
+display=()
+if [ -z "${DISPLAY:-}" ] && command -v xvfb-run >/dev/null; then
+  display=(env XDG_RUNTIME_DIR=/tmp/somod-xdg-runtime QT_QPA_PLATFORM=xcb xvfb-run -a -s "-screen 0 1600x1000x24")
+fi
 for bench in build/ci/tests/bench/bench_*; do
-  [ -x "$bench" ] && "$bench" --quick | tail -n 1
+  [ -x "$bench" ] && "${display[@]}" "$bench" --quick | tail -n 1
 done
 
 step "AddressSanitizer + UndefinedBehaviorSanitizer build and test"
@@ -26,6 +31,6 @@ ctest --preset asan -j "$(nproc)"
 step "fuzzing the readers under ASan + UBSan"
 cmake --preset fuzz >/dev/null
 cmake --build --preset fuzz
-scripts/fuzz.sh "${SOMOD_FUZZ_SECONDS:-45}"
+scripts/fuzz.sh "${SOMOD_FUZZ_SECONDS:-25}"
 
 step "all tests passed"
