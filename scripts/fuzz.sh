@@ -1,22 +1,31 @@
 #!/usr/bin/env bash
-# Runs each fuzz target of the fuzz build for SECONDS (default 60), seeded with the
-# templates and the test fixtures. Exits non-zero when a target finds a crash or a hang.
+# Runs each fuzz target for SECONDS (default 60), seeded with the templates, the test fixtures
+# and every input that once broke a target (tests/fuzz/regressions/<corpus>/). The targets come
+# from BUILD (default build/asan, which CI builds; build/fuzz is the faster optimised build).
+# Exits non-zero when a target finds a crash or a hang, after printing its whole report.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${1:-60}"
-build=build/fuzz
+build="${2:-build/asan}"
 
 run() {
-  local target="$1" name="corpus-$2"
-  local corpus="$build/$name"
+  local target="$1" name="corpus-$2" regressions="tests/fuzz/regressions/$2"
+  local corpus="$build/$name" log="$build/$target.log"
   shift 2
   mkdir -p "$corpus"
-  for seed in "$@"; do
+  for seed in "$@" "$regressions"/*; do
     [ -f "$seed" ] && cp "$seed" "$corpus/seed-$(basename "$(dirname "$seed")")-$(basename "$seed")"
   done
   echo "== $target for ${seconds}s"
-  (cd "$build" && "./tests/fuzz/$target" "$name" -max_total_time="$seconds" -timeout=10 \
-      -rss_limit_mb=2048 -max_len=65536 -print_final_stats=1 ${dict:+-dict="$dict"} 2>&1 | tail -n 12)
+  if (cd "$build" && "./tests/fuzz/$target" "$name" -max_total_time="$seconds" -timeout=10 \
+      -rss_limit_mb=2048 -max_len=65536 -print_final_stats=1 ${dict:+-dict="$dict"} >"$target.log" 2>&1); then
+    grep -E '^(Done|stat::number_of_executed_units|stat::new_units_added)' "$log" || true
+  else
+    # The report: what the target printed, the sanitizer's stack and the saved input.
+    grep -v -E '^#[0-9]+[[:space:]]+(NEW|REDUCE|pulse|INITED|RELOAD)' "$log" | tail -n 120
+    echo "$target failed; add the input above to $regressions/ once it is fixed" >&2
+    return 1
+  fi
 }
 
 dict="$PWD/tests/fuzz/so.dict" run fuzz_legacy_reader so \

@@ -113,6 +113,17 @@ TEST(LegacyWriter, RefusesWhatWouldReadBackDifferently)
     section.behaviors = {{.name = "b", .plan = {{.name = "PARTS", .location = {3, 3}}}}};
     failsWith(section, "out.so:3:3: error: cannot write an instruction named PARTS to a .so file: it would start "
                        "a section");
+
+    // Found by fuzzing: the second 'lid' would take the first one's parent when read back.
+    SmartObject twins;
+    twins.parts = {{.name = "base", .file = "b.iv", .location = {4, 1}},
+                   {.name = "lid", .file = "l.iv", .location = {5, 1}},
+                   {.name = "lid", .file = "l.iv", .location = {6, 1}}};
+    twins.parts[2].parent = "base";
+    failsWith(twins, "out.so:6:1: error: cannot write part 'lid' to a .so file: part 'lid' (line 5) has the same "
+                     "name, and HIERARCHY and MATRICES name parts");
+    twins.parts[2].parent.clear();
+    EXPECT_TRUE(LegacyFormat().write(twins, "out.so").ok()) << "nothing names the parts: the twins read back";
 }
 
 TEST(LegacyWriter, SaysWhatItLeavesOut)

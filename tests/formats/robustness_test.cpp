@@ -2,6 +2,7 @@
 // nesting, huge counts and absurd numbers (the fuzz targets explore further).
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <random>
 
 #include "somod/common/validator.h"
@@ -44,6 +45,20 @@ TEST(Robustness, EveryTruncationOfTheTemplatesIsAnErrorUntilTheFinalEnd)
                 ASSERT_TRUE(result.ok()) << name << " cut after " << length << " bytes";
         }
     }
+}
+
+// What the fuzz target once found stays found: each input in tests/fuzz/regressions/so
+// broke the pipeline before its fix.
+TEST(Robustness, FuzzFindingsGoThroughThePipeline)
+{
+    const auto folder = test::sourceDir() / "tests" / "fuzz" / "regressions" / "so";
+    std::size_t count = 0;
+    for (const auto& entry : std::filesystem::directory_iterator(folder)) {
+        SCOPED_TRACE(entry.path().string());
+        exercise(test::readText(entry.path()));
+        ++count;
+    }
+    EXPECT_GE(count, 2u);
 }
 
 TEST(Robustness, RandomBytesGiveErrorsNotCrashes)

@@ -1,6 +1,7 @@
 #include "legacywriter.h"
 
 #include <algorithm>
+#include <unordered_map>
 
 #include "legacysections.h"
 #include "somod/common/catalog.h"
@@ -56,6 +57,7 @@ private:
 
     void info(const Description& description);
     void parts(const SmartObject& object);
+    void refuseRepeatedPartNames(const SmartObject& object);
     void actions(const SmartObject& object);
     void gestures(const SmartObject& object);
     void plans(const SmartObject& object);
@@ -255,6 +257,20 @@ void Writer::info(const Description& description)
     end(Section::Info);
 }
 
+// HIERARCHY and MATRICES name parts, so two parts of one name cannot both be placed.
+void Writer::refuseRepeatedPartNames(const SmartObject& object)
+{
+    std::unordered_map<std::string_view, const Part*> first;
+    for (const auto& part : object.parts) {
+        const auto [it, fresh] = first.try_emplace(part.name, &part);
+        if (!fresh)
+            sink_.error(part.location, "cannot write part " + inQuotes(part.name) +
+                                           " to a .so file: part " + inQuotes(part.name) + " (line " +
+                                           std::to_string(it->second->location.line) +
+                                           ") has the same name, and HIERARCHY and MATRICES name parts");
+    }
+}
+
 void Writer::parts(const SmartObject& object)
 {
     if (object.parts.empty())
@@ -281,6 +297,10 @@ void Writer::parts(const SmartObject& object)
 
     const bool hierarchy = std::any_of(object.parts.begin(), object.parts.end(),
                                        [](const Part& part) { return !part.parent.empty(); });
+    const bool matrices = std::any_of(object.parts.begin(), object.parts.end(),
+                                      [](const Part& part) { return !part.matrix.isIdentity(); });
+    if (hierarchy || matrices)
+        refuseRepeatedPartNames(object);
     if (hierarchy) {
         section(Section::Hierarchy);
         comment("parent        sun");
@@ -295,8 +315,6 @@ void Writer::parts(const SmartObject& object)
         end(Section::Hierarchy);
     }
 
-    const bool matrices = std::any_of(object.parts.begin(), object.parts.end(),
-                                      [](const Part& part) { return !part.matrix.isIdentity(); });
     if (matrices) {
         section(Section::Matrices);
         comment("name          type and matrix data");
