@@ -13,7 +13,7 @@ if(SOMOD_WARNINGS_AS_ERRORS)
   target_compile_options(somod_options INTERFACE -Werror)
 endif()
 
-if(SOMOD_SANITIZE)
+if(SOMOD_SANITIZE AND NOT SOMOD_FUZZ)  # the fuzz build below sanitizes too
   target_compile_options(somod_options INTERFACE
     -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   target_link_options(somod_options INTERFACE -fsanitize=address,undefined)

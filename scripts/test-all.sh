@@ -23,14 +23,12 @@ for bench in build/ci/tests/bench/bench_*; do
   [ -x "$bench" ] && "${display[@]}" "$bench" --quick | tail -n 1
 done
 
-step "AddressSanitizer + UndefinedBehaviorSanitizer build and test"
+step "AddressSanitizer + UndefinedBehaviorSanitizer build (clang, with the fuzz targets) and test"
 cmake --preset asan >/dev/null
 cmake --build --preset asan
 ctest --preset asan -j "$(nproc)"
 
-step "fuzzing the readers under ASan + UBSan"
-cmake --preset fuzz >/dev/null
-cmake --build --preset fuzz
-scripts/fuzz.sh "${SOMOD_FUZZ_SECONDS:-25}"
+step "fuzzing the readers in the same build"
+scripts/fuzz.sh "${SOMOD_FUZZ_SECONDS:-25}" build/asan
 
 step "all tests passed"

@@ -12,6 +12,12 @@
 namespace somod::bvh {
 namespace {
 
+// Assimp keeps its values as ai_real (float in the Debian build).
+double widen(ai_real value)
+{
+    return static_cast<double>(value);
+}
+
 // Assimp names the text it reads from memory after a file of its own; its messages start
 // "NAME.bvh:LINE - ". The line goes into the diagnostic, the rest is the message.
 Diagnostic fromAssimp(const std::string& fileName, std::string message)
@@ -114,7 +120,7 @@ ReadResult parse(std::string_view bytes, const std::string& fileName)
                 channel = animation->mChannels[c];
         // Joints Assimp does not animate (End Sites) keep their rest transform.
         const auto& t = node->mTransformation;
-        const Key rest{{1, 0, 0, 0}, {t.a4, t.b4, t.c4}};
+        const Key rest{{1, 0, 0, 0}, {widen(t.a4), widen(t.b4), widen(t.c4)}};
         const auto rotations = channel ? channel->mNumRotationKeys : 0u;
         const auto positions = channel ? channel->mNumPositionKeys : 0u;
         for (const auto count : {rotations, positions})
@@ -125,11 +131,11 @@ ReadResult parse(std::string_view bytes, const std::string& fileName)
             Key key = rest;
             if (rotations > 0) {
                 const auto& q = channel->mRotationKeys[rotations == 1 ? 0 : f].mValue;
-                key.rotation = {q.w, q.x, q.y, q.z};
+                key.rotation = {widen(q.w), widen(q.x), widen(q.y), widen(q.z)};
             }
             if (positions > 0) {
                 const auto& p = channel->mPositionKeys[positions == 1 ? 0 : f].mValue;
-                key.translation = {p.x, p.y, p.z};
+                key.translation = {widen(p.x), widen(p.y), widen(p.z)};
             }
             for (const double v : key.rotation)
                 if (!std::isfinite(v))

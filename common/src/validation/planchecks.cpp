@@ -50,7 +50,7 @@ struct OpenBlock {
 class PlanChecker {
 public:
     PlanChecker(Context& context, std::size_t index)
-        : context_(context), index_(index), behavior_(context.object.behaviors[index]) {}
+        : context_(context), behavior_(context.object.behaviors[index]) {}
 
     void check();
 
@@ -64,7 +64,6 @@ private:
     void markUsed(const Instruction& instruction, const InstructionSpec* likely);
 
     Context& context_;
-    std::size_t index_;
     const Behavior& behavior_;
     std::vector<const Instruction*> userInstructions_;
     std::vector<OpenBlock> blocks_;

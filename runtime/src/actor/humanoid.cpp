@@ -9,7 +9,6 @@ namespace somod::runtime::actor {
 namespace {
 
 constexpr double pi = 3.14159265358979323846;
-constexpr const char* tubeguy = "tubeguy.s (SIG toolkit)";
 constexpr const char* anatomy = "typical adult range (tubeguy.s leaves it unlimited)";
 
 const LimitEntry& limit(const char* dof)
