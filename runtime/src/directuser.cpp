@@ -35,10 +35,20 @@ void DirectUser::update(World& world, double)
         if (error <= tolerance_) {
             reaching_ = false;
             busy_ = false;
-            world.reachEnded(*this, gesture_, error, 0);
+            // The hand has a position only: it takes the target's orientation.
+            Affine hand = world.gestureTarget(gesture_);
+            hand.translation() = hand_;
+            handTurn_ = hand.linear();
+            world.reachEnded(*this, gesture_, hand, error, 0);
         }
     }
     ride(world);
+    if (holding()) {
+        Affine hand = Affine::Identity();
+        hand.linear() = handTurn_;
+        hand.translation() = hand_;
+        world.handMoved(*this, hand);
+    }
 }
 
 }  // namespace somod::runtime

@@ -114,26 +114,81 @@ bool Instance::partMoving(std::uint32_t part) const
     return false;
 }
 
-const Affine& Instance::partFrame(std::uint32_t part) const
+const Affine& Instance::homeFrame(std::uint32_t part) const
 {
     if (stamps_[part] != generation_)
         displacement(part);
     return partFrames_[part];
 }
 
-// A part's displacement in object coordinates is its actions taken in its own frame
-// (before its positioning matrix) and carried by its parent's displacement:
-// D(part) = D(parent) * M * A_k(t_k) ... A_1(t_1) * M^-1. Computed for the part asked for
-// and its ancestors only, each once a generation (the parents are acyclic).
-const Affine& Instance::displacement(std::uint32_t part) const
+const Affine& Instance::partFrame(std::uint32_t part) const
 {
-    if (stamps_[part] == generation_)
-        return displacements_[part];
+    if (rides_.empty())
+        return homeFrame(part);
+    // The nearest riding part on the way to the root carries this one.
+    const auto& parents = definition_->parents();
+    for (auto p = static_cast<std::int64_t>(part); p >= 0; p = parents[static_cast<std::size_t>(p)]) {
+        const auto ride = std::find_if(rides_.begin(), rides_.end(),
+                                       [p](const Ride& r) { return r.part == static_cast<std::uint32_t>(p); });
+        if (ride == rides_.end())
+            continue;
+        auto& frame = rideFrames_[part];
+        frame = ride->part == part ? ride->frame
+                                   : ride->frame * homeFrame(ride->part).inverse() * homeFrame(part);
+        return frame;
+    }
+    return homeFrame(part);
+}
+
+bool Instance::carried(std::uint32_t part) const
+{
+    return std::any_of(rides_.begin(), rides_.end(), [part](const Ride& r) { return r.part == part; });
+}
+
+void Instance::carry(std::uint32_t part, const Affine& frame)
+{
+    rideFrames_.resize(partFrames_.size(), Affine::Identity());
+    const auto ride = std::find_if(rides_.begin(), rides_.end(), [part](const Ride& r) { return r.part == part; });
+    if (ride != rides_.end())
+        ride->frame = frame;
+    else
+        rides_.push_back({part, frame});
+}
+
+void Instance::setDown(std::uint32_t part, const Affine& frame)
+{
+    rides_.erase(std::remove_if(rides_.begin(), rides_.end(), [part](const Ride& r) { return r.part == part; }),
+                 rides_.end());
+    setDown_.resize(partFrames_.size(), Affine::Identity());
+    // frame = frame_ * D(parent) * S * own, so S = (frame_ * D(parent))^-1 * frame * own^-1.
+    const auto parent = definition_->parents()[part];
+    const Affine above = parent >= 0 ? frame_ * displacement(static_cast<std::uint32_t>(parent)) : frame_;
+    setDown_[part] = above.inverse() * frame * ownMotion(part).inverse();
+    ++generation_;
+}
+
+// A part's own motion in object coordinates: its actions taken in its own frame (before its
+// positioning matrix), M * A_k(t_k) ... A_1(t_1) * M^-1.
+Affine Instance::ownMotion(std::uint32_t part) const
+{
     const auto& pairs = definition_->pairs();
     Affine motion = Affine::Identity();
     for (const auto pair : definition_->pairsOfPart(part))
         motion = definition_->motion(pairs[pair].action).at(pairs_[pair].parameter) * motion;
-    Affine own = definition_->rest(part) * motion * definition_->restInverse(part);
+    return definition_->rest(part) * motion * definition_->restInverse(part);
+}
+
+// A part's displacement in object coordinates is its own motion carried by its parent's
+// displacement, D(part) = D(parent) * S * own, where S is the place a put left it in (the
+// identity until then). Computed for the part asked for and its ancestors only, each once a
+// generation (the parents are acyclic).
+const Affine& Instance::displacement(std::uint32_t part) const
+{
+    if (stamps_[part] == generation_)
+        return displacements_[part];
+    Affine own = ownMotion(part);
+    if (!setDown_.empty())
+        own = setDown_[part] * own;
     const auto parent = definition_->parents()[part];
     displacements_[part] = parent >= 0 ? displacement(static_cast<std::uint32_t>(parent)) * own : own;
     partFrames_[part] = frame_ * displacements_[part];

@@ -171,12 +171,17 @@ void KinematicActor::update(World& world, double seconds)
             busy_ = false;
             const Gesture& g = world.gesture(gesture_.instance, gesture_.gesture);
             following_ = g.follow && !g.part.empty();
-            world.reachEnded(*this, gesture_, 0, 0);
+            // The hand is at the target; a part it takes keeps its place before the actor.
+            const Affine hand = world.gestureTarget(gesture_);
+            handInBody_[gesture_.hand == Hand::Left ? 0 : 1] = placement(position(), yaw()).inverse() * hand;
+            world.reachEnded(*this, gesture_, hand, 0, 0);
         }
         break;
     }
     // The hand lets go once the part it follows has stopped and a new instruction comes.
     ride(world);
+    if (holding())
+        world.handMoved(*this, placement(position(), yaw()) * handInBody_[holding()->hand == Hand::Left ? 0 : 1]);
 }
 
 Vector KinematicActor::restingHand(Hand hand) const

@@ -396,32 +396,100 @@ Affine Scene::gestureTarget(const GestureTask& task) const
     const auto& instance = instances_[task.instance];
     const auto& g = gesture(task.instance, task.gesture);
     const auto part = g.part.empty() ? std::nullopt : instance.definition().names().find(FeatureKind::Part, g.part);
-    return (part ? instance.partFrame(*part) : instance.frame()) * toAffine(g.handMatrix);
+    if (!part)
+        return instance.frame() * toAffine(g.handMatrix);
+    // A put aims where the hierarchy puts the part, not at the part riding in the hand.
+    return (g.put ? instance.homeFrame(*part) : instance.partFrame(*part)) * toAffine(g.handMatrix);
 }
 
-void Scene::reachEnded(const SmartObjUser& user, const GestureTask& task, double errorMm, double errorDeg)
+void Scene::reachEnded(SmartObjUser& user, const GestureTask& task, const Affine& hand, double errorMm,
+                       double errorDeg)
+{
+    const auto& g = gesture(task.instance, task.gesture);
+    traceGesture(user, task, "reach_end", errorMm, errorDeg);
+    auto& instance = instances_[task.instance];
+    const auto part = g.part.empty() ? std::nullopt : instance.definition().names().find(FeatureKind::Part, g.part);
+    if (!part || (!g.take && !g.put))
+        return;
+    const auto index = userIndex_.at(&user);
+    const auto held = std::find_if(holdings_.begin(), holdings_.end(), [&](const Holding& h) {
+        return h.instance == task.instance && h.part == *part;
+    });
+    if (g.take) {
+        if (held != holdings_.end() || user.holding_) {
+            refuseGesture(user, "take '" + g.name + "': " +
+                                    (held != holdings_.end() ? "part '" + g.part + "' is held already"
+                                                             : std::string("the hand holds a part already")));
+            return;
+        }
+        holdings_.push_back({index, task.instance, *part, hand.inverse() * instance.partFrame(*part)});
+        instance.carry(*part, instance.partFrame(*part));
+        user.holding_ = Held{task.instance, *part, task.hand};
+        traceGesture(user, task, "take");
+        return;
+    }
+    if (held == holdings_.end() || held->user != index) {
+        refuseGesture(user, "put '" + g.name + "': " + user.name() + " does not hold part '" + g.part + "'");
+        return;
+    }
+    instance.setDown(*part, hand * held->offset);
+    holdings_.erase(held);
+    user.holding_.reset();
+    traceGesture(user, task, "put");
+}
+
+void Scene::handMoved(const SmartObjUser& user, const Affine& hand)
+{
+    const auto index = userIndex_.at(&user);
+    for (const auto& h : holdings_)
+        if (h.user == index)
+            instances_[h.instance].carry(h.part, hand * h.offset);
+}
+
+void Scene::traceGesture(const SmartObjUser& user, const GestureTask& task, std::string_view event, double errorMm,
+                         double errorDeg)
 {
     if (!options_.trace)
         return;
-    const auto index = userIndex_.at(&user);
-    const auto request = userRequest_[index];
-    const auto it = std::find_if(active_.begin(), active_.end(), [this, request](const Active& active) {
-        return threads_[active.place].request == request && request != none;
-    });
+    const Thread* thread = requestThread(user);
+    const auto& g = gesture(task.instance, task.gesture);
     TraceRecord record;
     record.frame = frame_;
-    record.thread = it != active_.end() ? threads_[it->place].id : 0;
+    record.thread = thread ? thread->id : 0;
     record.object = instances_[task.instance].name();
     record.actor = &user.name();
-    if (it != active_.end())
-        record.behavior =
-            instances_[task.instance].definition().behaviors()[threads_[it->place].stack.back().behavior].name;
-    record.event = "reach_end";
-    record.gesture = gesture(task.instance, task.gesture).name;
+    if (thread)
+        record.behavior = instances_[task.instance].definition().behaviors()[thread->stack.back().behavior].name;
+    record.event = event;
+    record.gesture = g.name;
     record.hand = task.hand == Hand::Left ? leftHandName : rightHandName;
+    if (event != "reach_end")
+        record.part = g.part;
     record.errorMm = errorMm;
     record.errorDeg = errorDeg;
     options_.trace->write(record);
+}
+
+// The thread of the request a user is performing, if any.
+Scene::Thread* Scene::requestThread(const SmartObjUser& user)
+{
+    const auto request = userRequest_[userIndex_.at(&user)];
+    if (request == none)
+        return nullptr;
+    for (const auto& active : active_)
+        if (threads_[active.place].request == request)
+            return &threads_[active.place];
+    return nullptr;
+}
+
+// A take or put that cannot be done fails the request that asked for it (it ends at the
+// thread's next turn); without a request it becomes a note.
+void Scene::refuseGesture(const SmartObjUser& user, std::string reason)
+{
+    if (Thread* thread = requestThread(user))
+        fail(*thread, std::move(reason));
+    else
+        notes_.push_back(user.name() + ": " + reason);
 }
 
 }  // namespace somod::runtime

@@ -91,6 +91,14 @@ void JsonLinesTrace::write(const TraceRecord& r)
             appendKey(out, "error_deg");
             out += formatShortestNumber(r.errorDeg);
         }
+        if (!r.part.empty()) {  // take and put
+            appendKey(out, "gesture");
+            appendString(out, r.gesture);
+            appendKey(out, "hand");
+            appendString(out, r.hand);
+            appendKey(out, "part");
+            appendString(out, r.part);
+        }
         if (!r.reason.empty() && r.status.empty()) {
             appendKey(out, "reason");
             appendString(out, r.reason);
@@ -113,7 +121,7 @@ void MemoryTrace::write(const TraceRecord& r)
         text += arg;
     }
     lines.push_back({r.frame, r.thread, std::string(r.behavior), std::string(r.instruction), std::string(r.event),
-                     std::string(r.command), std::string(r.status), text});
+                     std::string(r.command), std::string(r.status), r.part.empty() ? text : std::string(r.part)});
 }
 
 }  // namespace somod::runtime

@@ -209,6 +209,33 @@ def lift():
             "lift/lift_button.iv": button}
 
 
+def computer():
+    """A desktop computer on a table, after the diskette script of thesis appendix 10.4. The
+    actor stands at `front` (0, 0, 720) looking towards -z; the case's front is at z = 300, its
+    drive slot at y = 1050. The diskette lies in the drive (z 210..300) and `eject` slides it
+    60 mm towards +z; take_floppy and put_floppy grip its free edge from above (the wrist at
+    (0, 1075, 470), fingers towards -z), push_floppy's flat hand pushes that edge back in. The
+    eject button sits under press_eject's fingertips at (110, 1050, 300)."""
+    case = Shape("computer_case.iv: the table, the case with its drive slot, and the monitor")
+    case.box((-550, 720, -350), (550, 750, 420), WOOD)          # table top and legs
+    for x in (-520, 490):
+        for z in (-320, 390):
+            case.box((x, 0, z), (x + 30, 720, z + 30), DARK_WOOD)
+    case.box((-220, 750, -200), (220, 1035, 300), WALL)         # the case, below the slot
+    case.box((-220, 1065, -200), (220, 1160, 300), WALL)        # and above it
+    case.box((-220, 1035, -200), (-50, 1065, 300), WALL)        # either side of the slot
+    case.box((50, 1035, -200), (220, 1065, 300), WALL)
+    case.box((-50, 1035, -200), (50, 1065, 200), WALL)          # the drive behind the diskette
+    case.box((-200, 1160, -180), (200, 1460, 120), BLACK)       # monitor
+    floppy = Shape("computer_floppy.iv: the diskette in its drive (slides 60 mm towards +z)")
+    floppy.box((-45, 1048, 210), (45, 1052, 300), BLUE)
+    floppy.box((-20, 1052, 270), (20, 1053, 300), METAL)        # the shutter
+    button = Shape("computer_button.iv: the eject button beside the slot")
+    button.cylinder((110, 1050, 305), 8, 10, "z", BLACK)
+    return {"computer/computer_case.iv": case, "computer/computer_floppy.iv": floppy,
+            "computer/computer_button.iv": button}
+
+
 def components():
     """The component templates (templates/components/*/): a hinged door, a drawer, a button."""
     door_frame = Shape("door_frame.iv: a door frame in the plane z = 0, opening x 0..900, y 0..2050")
@@ -253,7 +280,7 @@ def main():
     parser.add_argument("--check", action="store_true", help="compare instead of writing")
     parser.add_argument("--out", type=pathlib.Path, default=ROOT, help="the templates folder")
     args = parser.parse_args()
-    files = {**autodoor(), **desk(), **lift(), **components()}
+    files = {**autodoor(), **desk(), **lift(), **computer(), **components()}
     differ = []
     for name, shape in sorted(files.items()):
         path = args.out / name

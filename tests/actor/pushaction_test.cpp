@@ -219,25 +219,6 @@ TEST(PushAction, SameInputsTwiceGiveIdenticalBits)
     EXPECT_EQ(std::memcmp(first.data(), second.data(), first.size() * sizeof(double)), 0);
 }
 
-TEST(PushAction, TakenPartsRideWithTheHand)
-{
-    Actor actor;
-    Pose pose = actor.standing(Eigen::Isometry3d::Identity());
-    PushAction push(actor.human.skeleton, actor.human.roles);
-    const Eigen::Isometry3d target = Actor::inFront(300, -200, 1000);
-    push.start(pose, 1, target);
-    reach(push, pose, target);
-    Eigen::Isometry3d part = push.hand() * Eigen::Translation3d(0, 0, 40);
-    push.take(part);
-    Eigen::Isometry3d moved = Actor::inFront(350, -100, 1100);
-    push.start(pose, 1, moved);
-    reach(push, pose, moved);
-    ASSERT_TRUE(push.carried().has_value());
-    EXPECT_TRUE(push.carried()->isApprox(push.hand() * Eigen::Translation3d(0, 0, 40), 1e-9));
-    push.put();
-    EXPECT_FALSE(push.carried().has_value());
-}
-
 TEST(PushAction, LooksAtThePointItIsGiven)
 {
     Actor actor;

@@ -33,7 +33,8 @@ public:
     const Gesture& gesture(std::uint32_t, std::uint32_t) const override { return gesture_; }
     bool partMoving(std::uint32_t, std::uint32_t) const override { return false; }
     Affine gestureTarget(const GestureTask&) const override { return Affine::Identity(); }
-    void reachEnded(const SmartObjUser&, const GestureTask&, double, double) override {}
+    void reachEnded(SmartObjUser&, const GestureTask&, const Affine&, double, double) override {}
+    void handMoved(const SmartObjUser&, const Affine&) override {}
 
 private:
     Gesture gesture_;

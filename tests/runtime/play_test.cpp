@@ -196,6 +196,8 @@ std::string traceLineProblem(const Json& line)
             {"command_end", {"command"}},
             {"reach_end", {"gesture", "hand", "error_mm", "error_deg"}},
             {"python_skipped", {}},
+            {"take", {"gesture", "hand", "part"}},  // ours, beyond SPEC.md's "at least"
+            {"put", {"gesture", "hand", "part"}},
         };
         const auto event = line["event"].get<std::string>();
         const auto found = extras.find(event);
@@ -243,7 +245,9 @@ std::string traceLineProblem(const Json& line)
         return "command must be a string";
     if (line.contains("gesture")) {
         if (!line["gesture"].is_string() || (line["hand"] != "LeftHand" && line["hand"] != "RightHand"))
-            return "reach_end needs a gesture and a hand";
+            return "a gesture event needs a gesture and a hand";
+        if (line.contains("part"))
+            return line["part"].is_string() ? "" : "part must be a string";
         if (!line["error_mm"].is_number() || !line["error_deg"].is_number() || line["error_mm"].get<double>() < 0 ||
             line["error_deg"].get<double>() < 0)
             return "error_mm and error_deg must be numbers, 0 or more";

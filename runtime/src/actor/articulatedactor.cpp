@@ -197,6 +197,8 @@ void ArticulatedActor::update(World& world, double seconds)
     }
     ride(world);
     pose(world, seconds);
+    if (holding())
+        world.handMoved(*this, Affine(handFrame(holding()->hand == Hand::Left ? 0 : 1).matrix()));
 }
 
 void ArticulatedActor::pose(World& world, double seconds)
@@ -219,7 +221,8 @@ void ArticulatedActor::pose(World& world, double seconds)
             following_ = g.follow && !g.part.empty();
             activity_ = Activity::Idle;
             busy_ = false;
-            world.reachEnded(*this, gesture_, push_.reachError().millimetres, push_.reachError().degrees);
+            world.reachEnded(*this, gesture_, Affine(push_.hand().matrix()), push_.reachError().millimetres,
+                             push_.reachError().degrees);
         }
         return;
     }

@@ -32,6 +32,7 @@ private:
     Vector hand_ = Vector::Zero();
     GestureTask gesture_;
     bool reaching_ = false;
+    Eigen::Matrix3d handTurn_ = Eigen::Matrix3d::Identity();  // the hand's turn when its last reach ended
 };
 
 }  // namespace somod::runtime

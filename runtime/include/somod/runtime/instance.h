@@ -78,6 +78,16 @@ public:
     const Affine& partFrame(std::uint32_t part) const;
     bool partMoving(std::uint32_t part) const;
 
+    // Take and put (thesis 4.4.3). A taken part rides a hand: `carry` sets the frame it moves
+    // with (World::partFrame), its children's follow it, its commands go on moving where it
+    // would be. `setDown` ends the ride with the part at `frame`, back in the hierarchy
+    // there: it keeps that place relative to its parent from then on.
+    void carry(std::uint32_t part, const Affine& frame);
+    void setDown(std::uint32_t part, const Affine& frame);
+    bool carried(std::uint32_t part) const;
+    // Where the hierarchy puts a part, riding or not.
+    const Affine& homeFrame(std::uint32_t part) const;
+
 private:
     struct ActiveCommand {
         std::uint32_t group = 0;
@@ -90,6 +100,7 @@ private:
                         std::vector<std::uint32_t>* takenOver);
     void finishLine(std::uint32_t pair, std::vector<std::uint32_t>* ended);
     const Affine& displacement(std::uint32_t part) const;
+    Affine ownMotion(std::uint32_t part) const;
 
     std::string name_;
     std::shared_ptr<const Definition> definition_;
@@ -101,6 +112,14 @@ private:
     mutable std::vector<Affine> partFrames_;
     mutable std::vector<Affine> displacements_;  // by part, in object coordinates
     mutable std::vector<std::uint64_t> stamps_;  // by part
+    // Rides and put-down places, empty until a part is first taken.
+    struct Ride {
+        std::uint32_t part;
+        Affine frame;
+    };
+    std::vector<Ride> rides_;
+    std::vector<Affine> setDown_;              // by part, relative to the parent's displacement
+    mutable std::vector<Affine> rideFrames_;  // by part, the frames partFrame gives while riding
 };
 
 }  // namespace somod::runtime

@@ -102,7 +102,9 @@ public:
     const Gesture& gesture(std::uint32_t instance, std::uint32_t gesture) const override;
     bool partMoving(std::uint32_t instance, std::uint32_t part) const override;
     Affine gestureTarget(const GestureTask& task) const override;
-    void reachEnded(const SmartObjUser& user, const GestureTask& task, double errorMm, double errorDeg) override;
+    void reachEnded(SmartObjUser& user, const GestureTask& task, const Affine& hand, double errorMm,
+                    double errorDeg) override;
+    void handMoved(const SmartObjUser& user, const Affine& hand) override;
 
 private:
     struct CallFrame {
@@ -148,6 +150,10 @@ private:
     double& variable(Thread& thread, std::uint32_t operand, bool indexed);
     void trace(const Thread& thread, const CompiledInstruction& instruction);
     void event(const Thread& thread, std::string_view name, std::string_view command = {});
+    void traceGesture(const SmartObjUser& user, const GestureTask& task, std::string_view event, double errorMm = 0,
+                      double errorDeg = 0);
+    Thread* requestThread(const SmartObjUser& user);
+    void refuseGesture(const SmartObjUser& user, std::string reason);
 
     SceneOptions options_;
     std::vector<Instance> instances_;
@@ -187,6 +193,12 @@ private:
     };
     std::vector<Restart> restarts_;           // object control behaviors to start again
     std::vector<std::string> notes_;
+    // The parts users hold: where each is in its hand's frame.
+    struct Holding {
+        std::uint32_t user, instance, part;
+        Affine offset;
+    };
+    std::vector<Holding> holdings_;
     std::vector<std::uint32_t> ended_;         // scratch: commands that ended this frame
     std::vector<std::uint32_t> takenOver_;     // scratch: commands a DoCmd ended
     std::uint32_t nextThreadId_ = 1;

@@ -24,6 +24,7 @@ struct TraceRecord {
     std::string_view command;
     std::string_view gesture;
     std::string_view hand;
+    std::string_view part;  // the part a take or put event moves
     double errorMm = 0;
     double errorDeg = 0;
     std::string_view interaction;
@@ -52,7 +53,7 @@ public:
     struct Line {
         std::int64_t frame;
         std::uint32_t thread;
-        std::string behavior, instruction, event, command, status, text;
+        std::string behavior, instruction, event, command, status, text;  // text: the args, or an event's part
     };
     void write(const TraceRecord& record) override;
     std::vector<Line> lines;

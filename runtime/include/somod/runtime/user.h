@@ -38,6 +38,9 @@ public:
     // Whether the last long instruction is still running.
     bool busy() const { return busy_; }
 
+    // The part the user's hand holds, set by the world when a take gesture's reach ends.
+    const std::optional<Held>& holding() const { return holding_; }
+
     void attachTo(const Attachment& attachment, const World& world);
     void detach() { attachment_.reset(); }
     const std::optional<Attachment>& attachment() const { return attachment_; }
@@ -85,6 +88,7 @@ private:
         std::vector<std::string> properties;
     };
     std::optional<Attachment> attachment_;
+    std::optional<Held> holding_;
     std::unique_ptr<Details> details_;
 };
 

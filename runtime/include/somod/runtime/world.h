@@ -29,6 +29,13 @@ struct Attachment {
     std::uint32_t part = 0;
 };
 
+// A part a user's hand holds (taken by a take gesture, until a put gesture).
+struct Held {
+    std::uint32_t instance = 0;
+    std::uint32_t part = 0;
+    Hand hand = Hand::Right;
+};
+
 // What users may ask of the scene they act in.
 class World {
 public:
@@ -44,9 +51,14 @@ public:
     virtual bool partMoving(std::uint32_t instance, std::uint32_t part) const = 0;
     // The hand's world transform a gesture asks for, now (it follows its part).
     virtual Affine gestureTarget(const GestureTask& task) const = 0;
-    // A user reports the end of a gesture's reaching phase and how far its hand is from
-    // the target (millimetres, degrees).
-    virtual void reachEnded(const SmartObjUser& user, const GestureTask& task, double errorMm, double errorDeg) = 0;
+    // A user reports the end of a gesture's reaching phase: where its hand is then (world)
+    // and how far from the target (millimetres, degrees). Take and put (thesis 4.4.3)
+    // happen here: a take gesture's part then rides the hand (the user holds it), a put
+    // gesture's part stays where the hand leaves it, back in its object's hierarchy.
+    virtual void reachEnded(SmartObjUser& user, const GestureTask& task, const Affine& hand, double errorMm,
+                            double errorDeg) = 0;
+    // A user that holds a part reports where the holding hand is, once a frame after it moved.
+    virtual void handMoved(const SmartObjUser& user, const Affine& hand) = 0;
 };
 
 }  // namespace somod::runtime

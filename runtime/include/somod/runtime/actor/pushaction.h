@@ -8,7 +8,7 @@
 // below the resting hand, knee flexion: the hips, knees and ankles join, both feet are held
 // where they stand (highest priority) and the pelvis may move down. A look task turns the
 // neck and head towards a point. Whether a part rides with the hand (take, put) is the
-// runtime's business: it reads hand() each frame, or uses take()/carried()/put().
+// runtime's business: the actor reports hand() to the scene (docs/runtime.md).
 
 #include <array>
 #include <optional>
@@ -62,15 +62,6 @@ public:
     // The resting hand's height (mm, world) under which knee flexion engages, for `pose`.
     double restingHandHeight(const Pose& pose, int hand) const;
 
-    // Take: a part's world transform now; it then rides with the hand (carried()). Put: it
-    // no longer does.
-    void take(const Eigen::Isometry3d& partWorld) { carried_ = hand_.inverse() * partWorld; }
-    void put() { carried_.reset(); }
-    std::optional<Eigen::Isometry3d> carried() const
-    {
-        return carried_ ? std::optional<Eigen::Isometry3d>(hand_ * *carried_) : std::nullopt;
-    }
-
     // Look: the head and neck turn towards `point` (world) after each step; nullopt stops.
     void look(std::optional<Eigen::Vector3d> point) { look_ = point; }
 
@@ -102,7 +93,6 @@ private:
     Eigen::Isometry3d hand_ = Eigen::Isometry3d::Identity();
     ReachError reachError_;
     IkResult lastSolve_;
-    std::optional<Eigen::Isometry3d> carried_;
     std::optional<Eigen::Vector3d> look_;
     bool lookReady_ = false;
     std::vector<Eigen::Isometry3d> world_;
