@@ -90,6 +90,7 @@ somod_test(actor_tests unit
   actor/gesture_test.cpp
   actor/resources_test.cpp
   actor/scenarios_test.cpp
+  actor/sit_test.cpp
   actor/takeput_test.cpp
   actor/walk_test.cpp
   LIBS somod::runtime nlohmann_json::nlohmann_json)

@@ -62,9 +62,7 @@ void KinematicActor::goTo(const Target& target, World&)
         arrive();
         return;
     }
-    // Far off the heading, turn first, so that the path does not swing behind the actor.
-    pathYaw_ = yawOf(travel, yaw_);
-    activity_ = std::fabs(wrapAngle(pathYaw_ - yaw_)) > walkPi / 3 ? Activity::TurnToPath : Activity::Walking;
+    activity_ = turnBeforeWalking(travel, yaw_, pathYaw_) ? Activity::TurnToPath : Activity::Walking;
     if (activity_ == Activity::Walking)
         startWalking();
 }

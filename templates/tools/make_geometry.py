@@ -236,6 +236,21 @@ def computer():
             "computer/computer_button.iv": button}
 
 
+def chair():
+    """A chair facing +z: the seat's top at y = 450 (x and z -225..225), the backrest at
+    z = -225. sit_down puts the pelvis at (0, 560, -20), 110 mm above the seat; the actor
+    stands at `front` (0, 0, 350) with its back to it."""
+    chair = Shape("chair.iv: four legs, the seat and the backrest")
+    for x in (-215, 185):
+        for z in (-215, 185):
+            chair.box((x, 0, z), (x + 30, 420, z + 30), DARK_WOOD)
+    chair.box((-225, 420, -225), (225, 450, 225), WOOD)         # seat
+    chair.box((-215, 450, -225), (-185, 900, -195), DARK_WOOD)  # backrest posts and panel
+    chair.box((185, 450, -225), (215, 900, -195), DARK_WOOD)
+    chair.box((-185, 650, -222), (185, 880, -198), WOOD)
+    return {"chair/chair.iv": chair}
+
+
 def components():
     """The component templates (templates/components/*/): a hinged door, a drawer, a button."""
     door_frame = Shape("door_frame.iv: a door frame in the plane z = 0, opening x 0..900, y 0..2050")
@@ -280,7 +295,7 @@ def main():
     parser.add_argument("--check", action="store_true", help="compare instead of writing")
     parser.add_argument("--out", type=pathlib.Path, default=ROOT, help="the templates folder")
     args = parser.parse_args()
-    files = {**autodoor(), **desk(), **lift(), **computer(), **components()}
+    files = {**autodoor(), **desk(), **lift(), **computer(), **chair(), **components()}
     differ = []
     for name, shape in sorted(files.items()):
         path = args.out / name

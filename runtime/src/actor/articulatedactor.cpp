@@ -46,6 +46,7 @@ ArticulatedActor::ArticulatedActor(std::string name, const Vector& position, dou
                                    std::shared_ptr<const ActorKit> kit, ArticulatedActorOptions options)
     : SmartObjUser(std::move(name)), kit_(std::move(kit)), options_(options), position_(position), yaw_(yaw),
       push_(kit_->model->body.skeleton, kit_->model->body.roles),
+      sit_(kit_->model->body.skeleton, kit_->model->body.roles),
       legs_{actor::IkSolver(kit_->model->body.skeleton), actor::IkSolver(kit_->model->body.skeleton)}
 {
     const auto& body = kit_->model->body;
@@ -85,6 +86,17 @@ void ArticulatedActor::startBlend()
     blendRoot_ = placementIso(position_, yaw_).inverse() * pose_.root;
     blendAngles_ = pose_.angles;
     blend_ = 1;
+    blendSeconds_ = options_.blendSeconds;
+}
+
+// From the seat (or on the way down) back to standing, by a blend as long as standing up.
+void ArticulatedActor::standUp()
+{
+    if (!sitting_ && !seated_)
+        return;
+    sitting_ = seated_ = false;
+    startBlend();
+    blendSeconds_ = std::max(options_.blendSeconds, options_.standUpSeconds);
 }
 
 void ArticulatedActor::stopGesture()
@@ -100,6 +112,7 @@ void ArticulatedActor::stopGesture()
 void ArticulatedActor::goTo(const Target& target, World&)
 {
     stopGesture();
+    standUp();
     target_ = target;
     busy_ = true;
     const Vector travel = target.position - position_;
@@ -107,9 +120,7 @@ void ArticulatedActor::goTo(const Target& target, World&)
         arrive();
         return;
     }
-    // Far off the heading, turn first (as the kinematic actor does).
-    pathYaw_ = yawOf(travel, yaw_);
-    activity_ = std::fabs(wrapAngle(pathYaw_ - yaw_)) > walkPi / 3 ? Activity::TurnToPath : Activity::Walking;
+    activity_ = turnBeforeWalking(travel, yaw_, pathYaw_) ? Activity::TurnToPath : Activity::Walking;
     if (activity_ == Activity::Walking)
         startWalking();
 }
@@ -159,8 +170,19 @@ void ArticulatedActor::doGesture(const GestureTask& task, World& world)
     const auto& body = kit_->model->body;
     const Gesture& g = world.gesture(task.instance, task.gesture);
     gesture_ = task;
+    if (g.algorithm == "Sit") {
+        // The gesture's matrix is where the pelvis goes; its parameter, seconds to get there.
+        stopGesture();
+        const int frames = g.parameter > 0 ? static_cast<int>(std::lround(g.parameter / secondsPerFrame_)) : 0;
+        sit_.start(pose_, targetOf(world, task), frames);
+        sitting_ = true;
+        seated_ = false;
+        busy_ = true;
+        activity_ = Activity::Reaching;
+        return;
+    }
     handSide_ = task.hand == Hand::Left ? 0 : 1;
-    if (!gesturing_) {
+    if (!gesturing_ && !seated_) {
         // From standing where the actor is (a blend still running is cut short).
         pose_ = body.standing(placementIso(position_, yaw_));
         blend_ = 0;
@@ -195,6 +217,7 @@ void ArticulatedActor::update(World& world, double seconds)
         break;
     case Activity::Reaching: break;
     }
+    secondsPerFrame_ = seconds;
     ride(world);
     pose(world, seconds);
     if (holding())
@@ -205,6 +228,17 @@ void ArticulatedActor::pose(World& world, double seconds)
 {
     const auto& body = kit_->model->body;
     const Eigen::Isometry3d placement = placementIso(position_, yaw_);
+    if (sitting_) {
+        if (sit_.step(pose_)) {
+            sitting_ = false;
+            seated_ = true;
+            activity_ = Activity::Idle;
+            busy_ = false;
+            world.reachEnded(*this, gesture_, Affine(sit_.pelvis(pose_).matrix()), sit_.error().millimetres,
+                             sit_.error().degrees);
+        }
+        return;
+    }
     if (gesturing_) {
         const bool ended = push_.step(pose_, targetOf(world, gesture_));
         if (shape_) {
@@ -226,6 +260,8 @@ void ArticulatedActor::pose(World& world, double seconds)
         }
         return;
     }
+    if (seated_)
+        return;  // the seat's posture, until the actor stands up
     // Walking: the cycle at the distance walked; otherwise standing.
     Eigen::Isometry3d rootLocal;
     Eigen::VectorXd angles;
@@ -241,7 +277,7 @@ void ArticulatedActor::pose(World& world, double seconds)
         rootLocal = Eigen::Translation3d(blendRoot_.translation() * w + rootLocal.translation() * (1 - w)) *
                     Eigen::Quaterniond(rootLocal.rotation()).slerp(w, Eigen::Quaterniond(blendRoot_.rotation()));
         angles = blendAngles_ * w + angles * (1 - w);
-        blend_ = options_.blendSeconds > 0 ? std::max(0.0, blend_ - seconds / options_.blendSeconds) : 0;
+        blend_ = blendSeconds_ > 0 ? std::max(0.0, blend_ - seconds / blendSeconds_) : 0;
     }
     pose_.root = placement * rootLocal;
     pose_.angles = angles;

@@ -16,6 +16,7 @@
 #include "somod/runtime/actor/ik.h"
 #include "somod/runtime/actor/pushaction.h"
 #include "somod/runtime/actor/resources.h"
+#include "somod/runtime/actor/sitaction.h"
 #include "somod/runtime/actor/walkcycle.h"
 #include "somod/runtime/actor/walkpath.h"
 #include "somod/runtime/user.h"
@@ -37,6 +38,7 @@ struct ArticulatedActorOptions {
     double speed = 1200;                      // mm per second, as the kinematic actor
     double turnRate = 3.14159265358979;       // radians per second, turning in place
     double blendSeconds = 0.3;                // from one posture source to the next
+    double standUpSeconds = 1.0;              // from a seat to standing (or walking)
 };
 
 class ArticulatedActor final : public SmartObjUser {
@@ -61,6 +63,10 @@ public:
     // The distance walked since the actor was made (the walk cycle's clock).
     double distanceWalked() const { return distance_; }
     const actor::PushAction& push() const { return push_; }
+    // Sitting (a gesture performed by the Sit algorithm): going down, or seated until the
+    // actor is sent somewhere, when it stands up on its way.
+    bool sitting() const { return sitting_ || seated_; }
+    const actor::SitAction& sit() const { return sit_; }
 
 private:
     enum class Activity : std::uint8_t { Idle, TurnToPath, Walking, TurnToTarget, Reaching };
@@ -71,6 +77,7 @@ private:
     void walk(double distance);
     void arrive();
     void stopGesture();
+    void standUp();
     // The posture this frame from what the actor does, blended from the last source's.
     void pose(World& world, double seconds);
     void startBlend();
@@ -95,6 +102,11 @@ private:
     int handSide_ = 1;
     const actor::HandShape* shape_ = nullptr;
     Eigen::VectorXd fingersFrom_;
+    // Sitting.
+    actor::SitAction sit_;
+    bool sitting_ = false;  // going down
+    bool seated_ = false;
+    double secondsPerFrame_ = 0.04;
     // Walking: the toe of a foot that is down stays where it went down (leg IK), also on a
     // curve, where the body turns over it.
     void plantFeet();
@@ -105,6 +117,7 @@ private:
     Eigen::Isometry3d blendRoot_ = Eigen::Isometry3d::Identity();
     Eigen::VectorXd blendAngles_;
     double blend_ = 0;  // the weight of the blended-from posture, down to 0
+    double blendSeconds_ = 0.3;  // how long the current blend takes
 };
 
 }  // namespace somod::runtime

@@ -23,6 +23,15 @@ inline double wrapAngle(double angle)
     return angle;
 }
 
+// How a walk of `travel` (not zero) starts for an actor heading `yaw`: the heading of the
+// path's start in `pathYaw`, and whether to turn on the spot first (when the goal is far off
+// the heading, so that the path does not swing behind the actor).
+inline bool turnBeforeWalking(const Vector& travel, double yaw, double& pathYaw)
+{
+    pathYaw = yawOf(travel, yaw);
+    return std::fabs(wrapAngle(pathYaw - yaw)) > walkPi / 3;
+}
+
 // Turns `yaw` towards `goal` by at most `step`; returns true when it got there.
 inline bool turnTowards(double& yaw, double goal, double step)
 {
