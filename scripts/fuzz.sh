@@ -3,21 +3,26 @@
 # and every input that once broke a target (tests/fuzz/regressions/<corpus>/). The targets come
 # from BUILD (default build/asan, which CI builds; build/fuzz is the faster optimised build).
 # Exits non-zero when a target finds a crash or a hang, after printing its whole report.
+# Each run starts from the seeds alone with libFuzzer's random seed SOMOD_FUZZ_SEED (default 1),
+# so a run is reproducible: CI's short run is the beginning of a longer local one with the same
+# seed. Longer campaigns with other seeds look further (tests/fuzz/README.md).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${1:-60}"
 build="${2:-build/asan}"
+seed="${SOMOD_FUZZ_SEED:-1}"
 
 run() {
   local target="$1" name="corpus-$2" regressions="tests/fuzz/regressions/$2"
   local corpus="$build/$name" log="$build/$target.log"
   shift 2
+  rm -rf "$corpus"
   mkdir -p "$corpus"
-  for seed in "$@" "$regressions"/*; do
-    [ -f "$seed" ] && cp "$seed" "$corpus/seed-$(basename "$(dirname "$seed")")-$(basename "$seed")"
+  for file in "$@" "$regressions"/*; do
+    [ -f "$file" ] && cp "$file" "$corpus/seed-$(basename "$(dirname "$file")")-$(basename "$file")"
   done
-  echo "== $target for ${seconds}s"
-  if (cd "$build" && "./tests/fuzz/$target" "$name" -max_total_time="$seconds" -timeout=10 \
+  echo "== $target for ${seconds}s (seed $seed)"
+  if (cd "$build" && "./tests/fuzz/$target" "$name" -seed="$seed" -max_total_time="$seconds" -timeout=10 \
       -rss_limit_mb=2048 -max_len=65536 -print_final_stats=1 ${dict:+-dict="$dict"} >"$target.log" 2>&1); then
     grep -E '^(Done|stat::number_of_executed_units|stat::new_units_added)' "$log" || true
   else
