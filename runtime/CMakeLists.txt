@@ -19,6 +19,7 @@ target_sources(somod_runtime PRIVATE
   src/actor/ik.cpp
   src/actor/pushaction.cpp
   src/actor/sitaction.cpp
+  src/actor/keyframe.cpp
   src/actor/skeleton.cpp
 )
 target_include_directories(somod_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -88,6 +88,7 @@ somod_test(actor_tests unit
   actor/body_test.cpp
   actor/bvh_test.cpp
   actor/gesture_test.cpp
+  actor/keyframe_test.cpp
   actor/resources_test.cpp
   actor/scenarios_test.cpp
   actor/sit_test.cpp

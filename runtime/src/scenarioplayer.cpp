@@ -95,6 +95,25 @@ bool ScenarioPlayer::load(DiagnosticSink& sink)
             sink.error({}, "the articulated actor cannot be loaded from " + resources_.string());
             return false;
         }
+        // A Keyframe gesture names a clip the actor has.
+        for (const auto& [path, definition] : loaded) {
+            if (!definition)
+                continue;
+            for (const auto& g : definition->model().gestures) {
+                if (g.algorithm != "Keyframe" || kit->keyframe(g.handShape))
+                    continue;
+                std::string known;
+                for (const auto& [name, motion] : kit->keyframes)
+                    known += (known.empty() ? "" : ", ") + name;
+                sink.add({Severity::Error, path.string(), g.handShapeLocation,
+                          "gesture '" + g.name + "' plays the keyframe clip '" + g.handShape + "', which " +
+                              (resources_ / "actors").string() + " does not hold (it holds " +
+                              (known.empty() ? std::string("none") : known) + ")"});
+                ok = false;
+            }
+        }
+        if (!ok)
+            return false;
     }
     for (const auto& actor : scenario_.actors) {
         if (kit) {

@@ -72,8 +72,9 @@ TEST(Sit, TheActorSitsOnTheChairWithItsFeetWhereTheyStoodAndStandsUpToLeave)
                 bool leg = false;
                 for (int side = 0; side < 2; ++side)
                     leg = leg || skeleton.isAncestor(roles.hip[at(side)], joint);
-                if (!leg)
+                if (!leg) {
                     ASSERT_NEAR(actor.pose().angles[d], anglesAtStart[d], 1e-12) << skeleton.dof(d).name;
+                }
             }
         }
         if (actor.sitting() && !actor.busy() && !seated) {

@@ -39,6 +39,31 @@ std::shared_ptr<const ActorKit> ActorKit::load(const std::filesystem::path& fold
     kit->model = std::move(model);
     kit->cycle = std::move(*cycle);
     kit->resources = actor::discoverResources(folder, diagnostics);
+    // Keyframe clips: every .bvh of actors/ recorded on the actor's skeleton, in name order.
+    std::vector<std::filesystem::path> clips;
+    std::error_code error;
+    for (const auto& entry : std::filesystem::directory_iterator(folder / "actors", error))
+        if (entry.path().extension() == ".bvh")
+            clips.push_back(entry.path());
+    std::sort(clips.begin(), clips.end());
+    for (const auto& file : clips) {
+        const bool own = file.filename() == kit->model->mapping.bvh;
+        auto read = own ? bvh::ReadResult{kit->model->clip, {}} : bvh::read(file);
+        if (!read.ok()) {
+            for (auto& diagnostic : read.diagnostics)
+                diagnostics.push_back(std::move(diagnostic));
+            continue;
+        }
+        const auto difference = actor::skeletonDifference(*read.clip, kit->model->clip);
+        auto motion = difference ? std::nullopt : actor::KeyframeMotion::make(*read.clip, kit->model->body);
+        if (!motion) {
+            diagnostics.push_back({Severity::Warning, file.string(), {},
+                                   "this clip cannot be played as a keyframe: " +
+                                       (difference ? *difference : std::string("it has no frames"))});
+            continue;
+        }
+        kit->keyframes.emplace(file.stem().string(), std::move(*motion));
+    }
     return kit;
 }
 
@@ -109,9 +134,18 @@ void ArticulatedActor::stopGesture()
     startBlend();
 }
 
+void ArticulatedActor::stopKeyframe()
+{
+    if (!keyframe_)
+        return;
+    keyframe_ = nullptr;
+    startBlend();
+}
+
 void ArticulatedActor::goTo(const Target& target, World&)
 {
     stopGesture();
+    stopKeyframe();
     standUp();
     target_ = target;
     busy_ = true;
@@ -170,6 +204,25 @@ void ArticulatedActor::doGesture(const GestureTask& task, World& world)
     const auto& body = kit_->model->body;
     const Gesture& g = world.gesture(task.instance, task.gesture);
     gesture_ = task;
+    if (g.algorithm == "Keyframe") {
+        // The clip named by the hand shape, at the parameter's speed (0: its own), in place.
+        stopGesture();
+        standUp();
+        startBlend();
+        keyframe_ = kit_->keyframe(g.handShape);
+        keyTime_ = 0;
+        keySpeed_ = g.parameter > 0 ? g.parameter : 1;
+        keyDone_ = false;
+        busy_ = true;
+        activity_ = Activity::Reaching;
+        if (!keyframe_) {  // the scenario player refuses such a gesture before it plays
+            busy_ = false;
+            activity_ = Activity::Idle;
+            world.reachEnded(*this, gesture_, Affine(handFrame(0).matrix()), 0, 0);
+        }
+        return;
+    }
+    stopKeyframe();
     if (g.algorithm == "Sit") {
         // The gesture's matrix is where the pelvis goes; its parameter, seconds to get there.
         stopGesture();
@@ -267,6 +320,9 @@ void ArticulatedActor::pose(World& world, double seconds)
     Eigen::VectorXd angles;
     if (activity_ == Activity::Walking) {
         kit_->cycle.sample(distance_, rootLocal, angles);
+    } else if (keyframe_) {
+        keyTime_ = std::min(keyTime_ + seconds * keySpeed_, keyframe_->duration());
+        keyframe_->sample(keyTime_, rootLocal, angles);
     } else {
         const actor::Pose standing = body.standing(Eigen::Isometry3d::Identity());
         rootLocal = standing.root;
@@ -281,6 +337,12 @@ void ArticulatedActor::pose(World& world, double seconds)
     }
     pose_.root = placement * rootLocal;
     pose_.angles = angles;
+    if (keyframe_ && !keyDone_ && !(keyTime_ < keyframe_->duration())) {
+        keyDone_ = true;
+        activity_ = Activity::Idle;
+        busy_ = false;
+        world.reachEnded(*this, gesture_, Affine(handFrame(gesture_.hand == Hand::Left ? 0 : 1).matrix()), 0, 0);
+    }
     if (activity_ == Activity::Walking && blend_ == 0)
         plantFeet();
     else

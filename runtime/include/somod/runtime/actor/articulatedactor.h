@@ -8,12 +8,14 @@
 
 #include <array>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <optional>
 #include <vector>
 
 #include "somod/runtime/actor/bvhskeleton.h"
 #include "somod/runtime/actor/ik.h"
+#include "somod/runtime/actor/keyframe.h"
 #include "somod/runtime/actor/pushaction.h"
 #include "somod/runtime/actor/resources.h"
 #include "somod/runtime/actor/sitaction.h"
@@ -29,8 +31,17 @@ struct ActorKit {
     std::shared_ptr<const actor::ActorModel> model;
     actor::WalkCycle cycle;
     actor::ActorResources resources;
+    // The clips a Keyframe gesture can play, by name (the .bvh files of actors/ recorded on
+    // the actor's skeleton, the walk among them).
+    std::map<std::string, actor::KeyframeMotion, std::less<>> keyframes;
+    const actor::KeyframeMotion* keyframe(std::string_view name) const
+    {
+        const auto it = keyframes.find(name);
+        return it == keyframes.end() ? nullptr : &it->second;
+    }
 
-    // resources/actors/walkfwd.mapping.json and the hands/ and actions/ folders of `folder`.
+    // resources/actors/walkfwd.mapping.json, the other clips of actors/, and the hands/ and
+    // actions/ folders of `folder`.
     static std::shared_ptr<const ActorKit> load(const std::filesystem::path& folder, std::vector<Diagnostic>& diagnostics);
 };
 
@@ -67,6 +78,9 @@ public:
     // actor is sent somewhere, when it stands up on its way.
     bool sitting() const { return sitting_ || seated_; }
     const actor::SitAction& sit() const { return sit_; }
+    // Playing a Keyframe gesture's clip (and holding its last frame until the next instruction).
+    bool playingKeyframe() const { return keyframe_ != nullptr; }
+    double keyframeTime() const { return keyTime_; }
 
 private:
     enum class Activity : std::uint8_t { Idle, TurnToPath, Walking, TurnToTarget, Reaching };
@@ -102,6 +116,12 @@ private:
     int handSide_ = 1;
     const actor::HandShape* shape_ = nullptr;
     Eigen::VectorXd fingersFrom_;
+    // A keyframe clip, its time and speed.
+    const actor::KeyframeMotion* keyframe_ = nullptr;
+    double keyTime_ = 0;
+    double keySpeed_ = 1;
+    bool keyDone_ = false;
+    void stopKeyframe();
     // Sitting.
     actor::SitAction sit_;
     bool sitting_ = false;  // going down
