@@ -21,6 +21,7 @@ struct Watched {
     double worstMm = 0, worstDeg = 0;
     double worstFootMove = 0;      // mm, while gesturing
     double worstLook = 0;          // degrees between the face and the target, the nearest it gets in a gesture
+    double worstLookAtReachEnd = 0;  // the same when the hand arrives
     double worstShape = 0;         // radians from the shape, at the reach's end
     bool withinLimits = true;
 };
@@ -68,12 +69,13 @@ Watched watch(const std::string& name)
             else if (now)
                 w.worstFootMove = std::max(w.worstFootMove, (foot - feetAtStart[at(side)]).norm());
         }
+        double look = 180;
         if (now) {
             // The look action turns the head while the hand works.
             const auto& head = world[at(body.roles.head)];
             const Eigen::Vector3d toTarget = (actor.push().hand().translation() - head.translation()).normalized();
-            nearestLook = std::min(nearestLook, std::acos(std::clamp(head.linear().col(2).dot(toTarget), -1.0, 1.0)) *
-                                                    180 / 3.14159265358979);
+            look = std::acos(std::clamp(head.linear().col(2).dot(toTarget), -1.0, 1.0)) * 180 / 3.14159265358979;
+            nearestLook = std::min(nearestLook, look);
         } else if (gesturing) {
             w.worstLook = std::max(w.worstLook, nearestLook);
             nearestLook = 180;
@@ -86,6 +88,7 @@ Watched watch(const std::string& name)
             if (record.value("event", "") != "reach_end")
                 continue;
             ++w.reaches;
+            w.worstLookAtReachEnd = std::max(w.worstLookAtReachEnd, look);
             w.worstMm = std::max(w.worstMm, record["error_mm"].get<double>());
             w.worstDeg = std::max(w.worstDeg, record["error_deg"].get<double>());
             const auto& g = player.scene().gesture(0, 0);  // every gesture of these files has one shape
@@ -108,6 +111,7 @@ TEST(ArticulatedGestures, ReachEveryTargetOfTheDeskWithTheFeetStill)
     EXPECT_LT(w.worstFootMove, 5.0) << "mm";
     EXPECT_TRUE(w.withinLimits);
     EXPECT_LT(w.worstLook, 20.0) << "degrees";
+    EXPECT_LT(w.worstLookAtReachEnd, 10.0) << "degrees: the head is on the target when the hand arrives";
     EXPECT_LT(w.worstShape, 1e-9);
 }
 
@@ -115,6 +119,7 @@ TEST(ArticulatedGestures, PressTheLiftsButtons)
 {
     const auto w = watch("lift_up_and_back");
     EXPECT_EQ(w.reaches, 2u);
+    EXPECT_LT(w.worstLookAtReachEnd, 10.0) << "degrees";
     EXPECT_LT(w.worstMm, 1.0);
     EXPECT_LT(w.worstDeg, 2.0);
     EXPECT_TRUE(w.withinLimits);

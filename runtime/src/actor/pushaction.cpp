@@ -35,11 +35,11 @@ PushAction::PushAction(const Skeleton& skeleton, const HumanoidRoles& roles, Pus
         gaze.kind = TaskKind::Direction;
         gaze.joint = roles_.head;
         gaze.localAxis = Eigen::Vector3d::UnitZ();
-        gaze.required = false;
+        gaze.required = true;  // served fully each frame, as far as the neck turns
         std::vector<int> dofs = skeleton.chainDofs(roles_.neck, roles_.head);
         if (!dofs.empty()) {
             lookSolver_.configure(std::move(dofs), {gaze});
-            lookSolver_.options().maxIterations = 3;
+            lookSolver_.options().maxIterations = 10;
             lookReady_ = true;
         }
     }
@@ -265,7 +265,18 @@ void PushAction::solveLook(Pose& pose)
     const Eigen::Vector3d towards = *look_ - eye;
     if (towards.norm() < 1e-6)
         return;
-    lookSolver_.task(0).worldAxis = towards.normalized();
+    // The head turns towards the point at a bounded rate (a glance, not a snap), and is
+    // solved there fully each frame, as far as the neck's limits allow.
+    const Eigen::Vector3d facing = (world[at(roles_.head)].linear() * Eigen::Vector3d::UnitZ()).normalized();
+    Eigen::Vector3d goal = towards.normalized();
+    const double step = options_.lookDegreesPerFrame * pi / 180;
+    const double angle = std::acos(std::clamp(facing.dot(goal), -1.0, 1.0));
+    if (angle > step) {
+        const Eigen::Vector3d axis = facing.cross(goal);
+        if (axis.norm() > 1e-9)
+            goal = Eigen::AngleAxisd(step, axis.normalized()) * facing;
+    }
+    lookSolver_.task(0).worldAxis = goal;
     lookSolver_.solve(pose);
 }
 

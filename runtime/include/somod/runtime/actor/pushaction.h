@@ -26,6 +26,7 @@ struct PushOptions {
     double maxRootDrop = 600;        // mm the pelvis may move down in knee flexion
     double kneeShare = 0.6;          // of the target's depth below the resting hand, taken by the knees
     bool followOrientation = true;   // the hand turns with a turning part (the thesis keeps it)
+    double lookDegreesPerFrame = 12; // how fast the head turns towards what the hand works on
     IkOptions ik;
 };
 
