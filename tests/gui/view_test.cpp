@@ -23,7 +23,8 @@ using somod::guitest::sourcePath;
 
 namespace {
 
-const char* const templates[] = {"autodoor/autodoor.so", "desk/desk.so", "lift/lift.so"};
+const char* const templates[] = {"autodoor/autodoor.so", "desk/desk.so", "lift/lift.so", "computer/computer.so",
+                                 "chair/chair.so"};
 
 // How many pixels differ from the background: a picture with the object in it.
 int pixelsOtherThan(const QImage& image, QRgb background)
