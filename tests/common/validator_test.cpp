@@ -35,6 +35,13 @@ TEST(Validator, TheTemplatesGeometryFilesExist)
         EXPECT_EQ(validateTemplate(name, true), validateTemplate(name, false)) << name;
 }
 
+// Our templates have nothing to warn about, with their geometry.
+TEST(Validator, OurTemplatesAreClean)
+{
+    for (const auto& name : test::ourTemplates)
+        EXPECT_TRUE(validateTemplate(name, true).empty()) << name << ": " << testing::PrintToString(validateTemplate(name, true));
+}
+
 // In a folder without the part files, each part gets its warning.
 TEST(Validator, MissingGeometryIsAWarningPerPart)
 {

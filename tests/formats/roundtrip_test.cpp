@@ -61,6 +61,8 @@ TEST_P(RoundTrip, LegacyToJsonToLegacyToJsonGivesTheSameJson)
 
 INSTANTIATE_TEST_SUITE_P(Templates, RoundTrip, testing::ValuesIn(test::appendixObjects),
                          [](const testing::TestParamInfo<std::string>& param) { return param.param; });
+INSTANTIATE_TEST_SUITE_P(OurTemplates, RoundTrip, testing::ValuesIn(test::ourTemplates),
+                         [](const testing::TestParamInfo<std::string>& param) { return param.param; });
 
 }  // namespace
 }  // namespace somod

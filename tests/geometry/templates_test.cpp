@@ -101,6 +101,7 @@ TEST_P(TemplateGeometry, EveryPartLoadsWithoutPlaceholderOrWarning)
 }
 
 INSTANTIATE_TEST_SUITE_P(Appendix, TemplateGeometry, testing::ValuesIn(test::appendixObjects));
+INSTANTIATE_TEST_SUITE_P(Ours, TemplateGeometry, testing::ValuesIn(test::ourTemplates));
 
 constexpr float onTheHandle = 30.0f;  // a hand matrix's origin lies within this of its part
 

@@ -20,6 +20,8 @@ inline std::filesystem::path templatePath(const std::string& name)
 
 // The three objects of thesis appendix 10.2, which are also the first templates.
 inline const std::vector<std::string> appendixObjects = {"autodoor", "desk", "lift"};
+// Ours, not the thesis': take and put (the diskette of appendix 10.4) and the sit action.
+inline const std::vector<std::string> ourTemplates = {"computer", "chair"};
 
 inline std::string readText(const std::filesystem::path& path)
 {
