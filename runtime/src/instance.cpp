@@ -123,16 +123,17 @@ const Affine& Instance::homeFrame(std::uint32_t part) const
 
 const Affine& Instance::partFrame(std::uint32_t part) const
 {
-    if (rides_.empty())
+    if (!taken_ || taken_->rides.empty())
         return homeFrame(part);
     // The nearest riding part on the way to the root carries this one.
+    const auto& rides = taken_->rides;
     const auto& parents = definition_->parents();
     for (auto p = static_cast<std::int64_t>(part); p >= 0; p = parents[static_cast<std::size_t>(p)]) {
-        const auto ride = std::find_if(rides_.begin(), rides_.end(),
+        const auto ride = std::find_if(rides.begin(), rides.end(),
                                        [p](const Ride& r) { return r.part == static_cast<std::uint32_t>(p); });
-        if (ride == rides_.end())
+        if (ride == rides.end())
             continue;
-        auto& frame = rideFrames_[part];
+        auto& frame = taken_->rideFrames[part];
         frame = ride->part == part ? ride->frame
                                    : ride->frame * homeFrame(ride->part).inverse() * homeFrame(part);
         return frame;
@@ -142,28 +143,38 @@ const Affine& Instance::partFrame(std::uint32_t part) const
 
 bool Instance::carried(std::uint32_t part) const
 {
-    return std::any_of(rides_.begin(), rides_.end(), [part](const Ride& r) { return r.part == part; });
+    return taken_ && std::any_of(taken_->rides.begin(), taken_->rides.end(),
+                                 [part](const Ride& r) { return r.part == part; });
+}
+
+Instance::Taken& Instance::taken()
+{
+    if (!taken_) {
+        taken_ = std::make_unique<Taken>();
+        taken_->setDown.assign(partFrames_.size(), Affine::Identity());
+        taken_->rideFrames.assign(partFrames_.size(), Affine::Identity());
+    }
+    return *taken_;
 }
 
 void Instance::carry(std::uint32_t part, const Affine& frame)
 {
-    rideFrames_.resize(partFrames_.size(), Affine::Identity());
-    const auto ride = std::find_if(rides_.begin(), rides_.end(), [part](const Ride& r) { return r.part == part; });
-    if (ride != rides_.end())
+    auto& rides = taken().rides;
+    const auto ride = std::find_if(rides.begin(), rides.end(), [part](const Ride& r) { return r.part == part; });
+    if (ride != rides.end())
         ride->frame = frame;
     else
-        rides_.push_back({part, frame});
+        rides.push_back({part, frame});
 }
 
 void Instance::setDown(std::uint32_t part, const Affine& frame)
 {
-    rides_.erase(std::remove_if(rides_.begin(), rides_.end(), [part](const Ride& r) { return r.part == part; }),
-                 rides_.end());
-    setDown_.resize(partFrames_.size(), Affine::Identity());
+    auto& taken = this->taken();
+    std::erase_if(taken.rides, [part](const Ride& r) { return r.part == part; });
     // frame = frame_ * D(parent) * S * own, so S = (frame_ * D(parent))^-1 * frame * own^-1.
     const auto parent = definition_->parents()[part];
     const Affine above = parent >= 0 ? frame_ * displacement(static_cast<std::uint32_t>(parent)) : frame_;
-    setDown_[part] = above.inverse() * frame * ownMotion(part).inverse();
+    taken.setDown[part] = above.inverse() * frame * ownMotion(part).inverse();
     ++generation_;
 }
 
@@ -187,8 +198,8 @@ const Affine& Instance::displacement(std::uint32_t part) const
     if (stamps_[part] == generation_)
         return displacements_[part];
     Affine own = ownMotion(part);
-    if (!setDown_.empty())
-        own = setDown_[part] * own;
+    if (taken_)
+        own = taken_->setDown[part] * own;
     const auto parent = definition_->parents()[part];
     displacements_[part] = parent >= 0 ? displacement(static_cast<std::uint32_t>(parent)) * own : own;
     partFrames_[part] = frame_ * displacements_[part];

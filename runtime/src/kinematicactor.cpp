@@ -171,15 +171,17 @@ void KinematicActor::update(World& world, double seconds)
             following_ = g.follow && !g.part.empty();
             // The hand is at the target; a part it takes keeps its place before the actor.
             const Affine hand = world.gestureTarget(gesture_);
-            handInBody_[gesture_.hand == Hand::Left ? 0 : 1] = placement(position(), yaw()).inverse() * hand;
+            const bool held = holding().has_value();
             world.reachEnded(*this, gesture_, hand, 0, 0);
+            if (holding() && !held)
+                heldHand() = placement(position(), yaw()).inverse() * hand;
         }
         break;
     }
     // The hand lets go once the part it follows has stopped and a new instruction comes.
     ride(world);
     if (holding())
-        world.handMoved(*this, placement(position(), yaw()) * handInBody_[holding()->hand == Hand::Left ? 0 : 1]);
+        world.handMoved(*this, placement(position(), yaw()) * heldHand());
 }
 
 Vector KinematicActor::restingHand(Hand hand) const

@@ -416,7 +416,7 @@ void Scene::reachEnded(SmartObjUser& user, const GestureTask& task, const Affine
         return h.instance == task.instance && h.part == *part;
     });
     if (g.take) {
-        if (held != holdings_.end() || user.holding_) {
+        if (held != holdings_.end() || user.holding()) {
             refuseGesture(user, "take '" + g.name + "': " +
                                     (held != holdings_.end() ? "part '" + g.part + "' is held already"
                                                              : std::string("the hand holds a part already")));
@@ -424,7 +424,7 @@ void Scene::reachEnded(SmartObjUser& user, const GestureTask& task, const Affine
         }
         holdings_.push_back({index, task.instance, *part, hand.inverse() * instance.partFrame(*part)});
         instance.carry(*part, instance.partFrame(*part));
-        user.holding_ = Held{task.instance, *part, task.hand};
+        user.setHolding(Held{task.instance, *part, task.hand});
         traceGesture(user, task, "take");
         return;
     }
@@ -434,7 +434,7 @@ void Scene::reachEnded(SmartObjUser& user, const GestureTask& task, const Affine
     }
     instance.setDown(*part, hand * held->offset);
     holdings_.erase(held);
-    user.holding_.reset();
+    user.setHolding(std::nullopt);
     traceGesture(user, task, "put");
 }
 

@@ -112,14 +112,18 @@ private:
     mutable std::vector<Affine> partFrames_;
     mutable std::vector<Affine> displacements_;  // by part, in object coordinates
     mutable std::vector<std::uint64_t> stamps_;  // by part
-    // Rides and put-down places, empty until a part is first taken.
+    // Rides and put-down places, out of line and made when a part is first taken.
     struct Ride {
         std::uint32_t part;
         Affine frame;
     };
-    std::vector<Ride> rides_;
-    std::vector<Affine> setDown_;              // by part, relative to the parent's displacement
-    mutable std::vector<Affine> rideFrames_;  // by part, the frames partFrame gives while riding
+    struct Taken {
+        std::vector<Ride> rides;
+        std::vector<Affine> setDown;             // by part, relative to the parent's displacement
+        mutable std::vector<Affine> rideFrames;  // by part, the frames partFrame gives while riding
+    };
+    std::unique_ptr<Taken> taken_;
+    Taken& taken();
 };
 
 }  // namespace somod::runtime

@@ -86,7 +86,6 @@ private:
     Vector start_ = Vector::Zero(), startTangent_ = Vector::Zero(), end_ = Vector::Zero(), endTangent_ = Vector::Zero();
     Vector targetPosition_ = Vector::Zero();
     GestureTask gesture_;
-    std::array<Affine, 2> handInBody_{Affine::Identity(), Affine::Identity()};  // left, right: at the last reach
 };
 
 }  // namespace somod::runtime

@@ -39,7 +39,7 @@ public:
     bool busy() const { return busy_; }
 
     // The part the user's hand holds, set by the world when a take gesture's reach ends.
-    const std::optional<Held>& holding() const { return holding_; }
+    std::optional<Held> holding() const { return holds_ ? std::optional<Held>(details_->held) : std::nullopt; }
 
     void attachTo(const Attachment& attachment, const World& world);
     void detach() { attachment_.reset(); }
@@ -57,6 +57,8 @@ protected:
     // Moves the user with its part by the part's motion since the last frame; call once
     // a frame, after the user's own movement.
     void ride(const World& world);
+    // Room for a user to keep where its holding hand is (its own business; out of line).
+    Affine& heldHand() { return details_->heldHand; }
 
     // Whether the last long instruction is still running; assigned like a bool. The scene the
     // user acts in keeps a copy of it beside the other users' (its waiting plan threads look
@@ -85,10 +87,18 @@ private:
     struct Details {
         std::string name;
         Affine lastPartFrame = Affine::Identity();
+        Affine heldHand = Affine::Identity();
+        Held held;
         std::vector<std::string> properties;
     };
+    void setHolding(const std::optional<Held>& held)
+    {
+        holds_ = held.has_value();
+        if (held)
+            details_->held = *held;
+    }
+    bool holds_ = false;  // (in the padding after busy_: the first cache line keeps its layout)
     std::optional<Attachment> attachment_;
-    std::optional<Held> holding_;
     std::unique_ptr<Details> details_;
 };
 
