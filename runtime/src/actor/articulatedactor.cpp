@@ -226,7 +226,9 @@ void ArticulatedActor::doGesture(const GestureTask& task, World& world)
     if (g.algorithm == "Sit") {
         // The gesture's matrix is where the pelvis goes; its parameter, seconds to get there.
         stopGesture();
-        const int frames = g.parameter > 0 ? static_cast<int>(std::lround(g.parameter / secondsPerFrame_)) : 0;
+        // (A file may say anything: the count stays within a day of frames.)
+        const double wanted = g.parameter > 0 ? std::min(g.parameter / secondsPerFrame_, 86400.0 * 25) : 0;
+        const int frames = static_cast<int>(std::lround(wanted));
         sit_.start(pose_, targetOf(world, task), frames);
         sitting_ = true;
         seated_ = false;
