@@ -126,12 +126,10 @@ const Affine& Instance::partFrame(std::uint32_t part) const
     if (!taken_ || taken_->rides.empty())
         return homeFrame(part);
     // The nearest riding part on the way to the root carries this one.
-    const auto& rides = taken_->rides;
     const auto& parents = definition_->parents();
     for (auto p = static_cast<std::int64_t>(part); p >= 0; p = parents[static_cast<std::size_t>(p)]) {
-        const auto ride = std::find_if(rides.begin(), rides.end(),
-                                       [p](const Ride& r) { return r.part == static_cast<std::uint32_t>(p); });
-        if (ride == rides.end())
+        const Ride* ride = findRide(static_cast<std::uint32_t>(p));
+        if (!ride)
             continue;
         auto& frame = taken_->rideFrames[part];
         frame = ride->part == part ? ride->frame
@@ -141,10 +139,18 @@ const Affine& Instance::partFrame(std::uint32_t part) const
     return homeFrame(part);
 }
 
+const Instance::Ride* Instance::findRide(std::uint32_t part) const
+{
+    if (!taken_)
+        return nullptr;
+    const auto& rides = taken_->rides;
+    const auto ride = std::find_if(rides.begin(), rides.end(), [part](const Ride& r) { return r.part == part; });
+    return ride == rides.end() ? nullptr : &*ride;
+}
+
 bool Instance::carried(std::uint32_t part) const
 {
-    return taken_ && std::any_of(taken_->rides.begin(), taken_->rides.end(),
-                                 [part](const Ride& r) { return r.part == part; });
+    return findRide(part) != nullptr;
 }
 
 Instance::Taken& Instance::taken()

@@ -391,11 +391,20 @@ bool Scene::partMoving(std::uint32_t instance, std::uint32_t part) const
     return instances_[instance].partMoving(part);
 }
 
+// The part a gesture works on, if it names one.
+std::optional<std::uint32_t> Scene::gesturePart(const GestureTask& task) const
+{
+    const auto& g = gesture(task.instance, task.gesture);
+    if (g.part.empty())
+        return std::nullopt;
+    return instances_[task.instance].definition().names().find(FeatureKind::Part, g.part);
+}
+
 Affine Scene::gestureTarget(const GestureTask& task) const
 {
     const auto& instance = instances_[task.instance];
     const auto& g = gesture(task.instance, task.gesture);
-    const auto part = g.part.empty() ? std::nullopt : instance.definition().names().find(FeatureKind::Part, g.part);
+    const auto part = gesturePart(task);
     if (!part)
         return instance.frame() * toAffine(g.handMatrix);
     // A put aims where the hierarchy puts the part, not at the part riding in the hand.
@@ -408,7 +417,7 @@ void Scene::reachEnded(SmartObjUser& user, const GestureTask& task, const Affine
     const auto& g = gesture(task.instance, task.gesture);
     traceGesture(user, task, "reach_end", errorMm, errorDeg);
     auto& instance = instances_[task.instance];
-    const auto part = g.part.empty() ? std::nullopt : instance.definition().names().find(FeatureKind::Part, g.part);
+    const auto part = gesturePart(task);
     if (!part || (!g.take && !g.put))
         return;
     const auto index = userIndex_.at(&user);

@@ -81,21 +81,20 @@ void JsonLinesTrace::write(const TraceRecord& r)
             appendKey(out, "command");
             appendString(out, r.command);
         }
-        if (r.event == "reach_end") {
+        const bool reachEnd = r.event == "reach_end";
+        if (reachEnd || !r.part.empty()) {  // a gesture's events: its reach's end, take and put
             appendKey(out, "gesture");
             appendString(out, r.gesture);
             appendKey(out, "hand");
             appendString(out, r.hand);
+        }
+        if (reachEnd) {
             appendKey(out, "error_mm");
             out += formatShortestNumber(r.errorMm);
             appendKey(out, "error_deg");
             out += formatShortestNumber(r.errorDeg);
         }
-        if (!r.part.empty()) {  // take and put
-            appendKey(out, "gesture");
-            appendString(out, r.gesture);
-            appendKey(out, "hand");
-            appendString(out, r.hand);
+        if (!r.part.empty()) {
             appendKey(out, "part");
             appendString(out, r.part);
         }

@@ -7,9 +7,8 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "actorscenario.h"
 #include "somod/runtime/actor/articulatedactor.h"
-#include "somod/runtime/scenario.h"
-#include "testpaths.h"
 
 namespace somod::runtime {
 namespace {
@@ -31,15 +30,12 @@ Watched watch(const std::string& name)
 {
     const auto file = test::sourceDir() / "tests" / "scenarios" / (name + ".json");
     DiagnosticSink sink(file.string());
-    auto scenario = readScenario(file, sink);
-    EXPECT_TRUE(scenario);
     std::ostringstream out;
     JsonLinesTrace trace(out);
-    SceneOptions options;
-    options.trace = &trace;
-    ScenarioPlayer player(std::move(*scenario), options);
-    player.useActors(ScenarioPlayer::Actors::Articulated, test::sourceDir() / "resources");
-    EXPECT_TRUE(player.load(sink));
+    const auto loaded = test::scenarioPlayer(file, sink, &trace);
+    if (!loaded)
+        return {};
+    ScenarioPlayer& player = *loaded;
     const auto& actor = dynamic_cast<const ArticulatedActor&>(player.scene().user(0));
     const auto& body = [&]() -> const actor::ActorBody& {
         static std::vector<Diagnostic> d;

@@ -8,25 +8,11 @@
 #include <fstream>
 #include <utility>
 
+#include "actorscenario.h"
 #include "somod/runtime/actor/articulatedactor.h"
-#include "somod/runtime/scenario.h"
-#include "testpaths.h"
 
 namespace somod::runtime {
 namespace {
-
-std::unique_ptr<ScenarioPlayer> articulated(const std::filesystem::path& file, TraceSink* trace, DiagnosticSink& sink)
-{
-    auto scenario = readScenario(file, sink);
-    EXPECT_TRUE(scenario);
-    if (!scenario)
-        return nullptr;
-    SceneOptions options;
-    options.trace = trace;
-    auto player = std::make_unique<ScenarioPlayer>(std::move(*scenario), options);
-    player->useActors(ScenarioPlayer::Actors::Articulated, test::sourceDir() / "resources");
-    return player;
-}
 
 TEST(Keyframe, TheWalkClipIsOneTheActorCanPlay)
 {
@@ -46,8 +32,8 @@ TEST(Keyframe, TheStagePlaysTheClipInPlaceAtEachGesturesSpeed)
     const auto file = test::sourceDir() / "tests" / "scenarios" / "keyframe_stage.json";
     DiagnosticSink sink(file.string());
     MemoryTrace trace;
-    auto player = articulated(file, &trace, sink);
-    ASSERT_TRUE(player && player->load(sink));
+    auto player = test::scenarioPlayer(file, sink, &trace);
+    ASSERT_TRUE(player);
     const auto& actor = dynamic_cast<const ArticulatedActor&>(player->scene().user(0));
     std::vector<Diagnostic> diagnostics;
     const auto kit = ActorKit::load(test::sourceDir() / "resources", diagnostics);
@@ -105,7 +91,8 @@ TEST(Keyframe, AGestureThatNamesAClipTheActorLacksIsRefusedBeforePlaying)
         << R"({"objects": [{"name": "stage", "file": "stage.so"}], "actors": [{"name": "ann"}],
               "requests": [{"frame": 0, "actor": "ann", "object": "stage", "interaction": "perform"}]})";
     DiagnosticSink sink((folder / "scenario.json").string());
-    auto player = articulated(folder / "scenario.json", nullptr, sink);
+    auto player = test::scenarioPlayer(folder / "scenario.json", sink, nullptr,
+                                       ScenarioPlayer::Actors::Articulated, /*load=*/false);
     ASSERT_TRUE(player);
     EXPECT_FALSE(player->load(sink));
     ASSERT_FALSE(sink.diagnostics().empty());

@@ -6,9 +6,8 @@
 
 #include <cmath>
 
+#include "actorscenario.h"
 #include "somod/runtime/actor/articulatedactor.h"
-#include "somod/runtime/scenario.h"
-#include "testpaths.h"
 
 namespace somod::runtime {
 namespace {
@@ -29,14 +28,10 @@ TEST(Sit, TheActorSitsOnTheChairWithItsFeetWhereTheyStoodAndStandsUpToLeave)
 {
     const auto file = test::sourceDir() / "tests" / "scenarios" / "chair_sit_and_stand.json";
     DiagnosticSink sink(file.string());
-    auto scenario = readScenario(file, sink);
-    ASSERT_TRUE(scenario);
     MemoryTrace trace;
-    SceneOptions options;
-    options.trace = &trace;
-    ScenarioPlayer player(std::move(*scenario), options);
-    player.useActors(ScenarioPlayer::Actors::Articulated, test::sourceDir() / "resources");
-    ASSERT_TRUE(player.load(sink));
+    const auto loaded = test::scenarioPlayer(file, sink, &trace);
+    ASSERT_TRUE(loaded);
+    ScenarioPlayer& player = *loaded;
     const auto& actor = dynamic_cast<const ArticulatedActor&>(player.scene().user(0));
     const auto& skeleton = actor.skeleton();
     std::vector<Diagnostic> diagnostics;

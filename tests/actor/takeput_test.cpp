@@ -7,9 +7,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include "actorscenario.h"
 #include "somod/runtime/actor/articulatedactor.h"
-#include "somod/runtime/scenario.h"
-#include "testpaths.h"
 
 namespace somod::runtime {
 namespace {
@@ -27,15 +26,9 @@ struct Floppy {
     {
         const auto file = test::sourceDir() / "tests" / "scenarios" / "computer_floppy.json";
         DiagnosticSink sink(file.string());
-        auto scenario = readScenario(file, sink);
-        EXPECT_TRUE(scenario);
-        SceneOptions options;
-        options.trace = &trace;
-        player = std::make_unique<ScenarioPlayer>(std::move(*scenario), options);
-        player->useActors(actors, test::sourceDir() / "resources");
-        EXPECT_TRUE(player->load(sink));
-        for (const auto& d : sink.diagnostics())
-            ADD_FAILURE() << d.toString();
+        player = test::scenarioPlayer(file, sink, &trace, actors);
+        if (!player)
+            return;
         part = *scene().instance(0).definition().names().find(FeatureKind::Part, "floppy");
         rest = scene().partFrame(0, part);
     }
@@ -140,10 +133,9 @@ TEST(TakePut, APutByAUserWhoDoesNotHoldThePartFailsItsRequest)
     {"frame": 0, "actor": "ann", "object": "computer", "interaction": "put_floppy", "after": 2}]})";
     }
     DiagnosticSink sink(file.string());
-    auto scenario = readScenario(file, sink);
-    ASSERT_TRUE(scenario);
-    ScenarioPlayer player(std::move(*scenario), {});
-    ASSERT_TRUE(player.load(sink));
+    const auto loaded = test::scenarioPlayer(file, sink, nullptr, ScenarioPlayer::Actors::Kinematic);
+    ASSERT_TRUE(loaded);
+    ScenarioPlayer& player = *loaded;
     player.play();
     const auto& scene = player.scene();
     const auto& bob = scene.requestState(player.requestId(2));

@@ -47,15 +47,20 @@ std::shared_ptr<const ActorKit> ActorKit::load(const std::filesystem::path& fold
             clips.push_back(entry.path());
     std::sort(clips.begin(), clips.end());
     for (const auto& file : clips) {
-        const bool own = file.filename() == kit->model->mapping.bvh;
-        auto read = own ? bvh::ReadResult{kit->model->clip, {}} : bvh::read(file);
-        if (!read.ok()) {
-            for (auto& diagnostic : read.diagnostics)
-                diagnostics.push_back(std::move(diagnostic));
-            continue;
+        // The mapping's own clip is loaded already; the others are read here.
+        bvh::ReadResult read;
+        const bvh::Clip* clip = &kit->model->clip;
+        if (file.filename() != kit->model->mapping.bvh) {
+            read = bvh::read(file);
+            if (!read.ok()) {
+                for (auto& diagnostic : read.diagnostics)
+                    diagnostics.push_back(std::move(diagnostic));
+                continue;
+            }
+            clip = &*read.clip;
         }
-        const auto difference = actor::skeletonDifference(*read.clip, kit->model->clip);
-        auto motion = difference ? std::nullopt : actor::KeyframeMotion::make(*read.clip, kit->model->body);
+        const auto difference = actor::skeletonDifference(*clip, kit->model->clip);
+        auto motion = difference ? std::nullopt : actor::KeyframeMotion::make(*clip, kit->model->body);
         if (!motion) {
             diagnostics.push_back({Severity::Warning, file.string(), {},
                                    "this clip cannot be played as a keyframe: " +
@@ -132,6 +137,15 @@ void ArticulatedActor::stopGesture()
     push_.look(std::nullopt);
     gesturing_ = following_ = false;
     startBlend();
+}
+
+// A gesture's action has done its part: the instruction completes and the world learns where
+// the reported frame (the hand's, or the pelvis' for Sit) is and how far off it was.
+void ArticulatedActor::endReach(World& world, const Eigen::Isometry3d& frame, const actor::ReachError& error)
+{
+    activity_ = Activity::Idle;
+    busy_ = false;
+    world.reachEnded(*this, gesture_, Affine(frame.matrix()), error.millimetres, error.degrees);
 }
 
 void ArticulatedActor::stopKeyframe()
@@ -215,11 +229,8 @@ void ArticulatedActor::doGesture(const GestureTask& task, World& world)
         keyDone_ = false;
         busy_ = true;
         activity_ = Activity::Reaching;
-        if (!keyframe_) {  // the scenario player refuses such a gesture before it plays
-            busy_ = false;
-            activity_ = Activity::Idle;
-            world.reachEnded(*this, gesture_, Affine(handFrame(0).matrix()), 0, 0);
-        }
+        if (!keyframe_)  // the scenario player refuses such a gesture before it plays
+            endReach(world, handFrame(0), {});
         return;
     }
     stopKeyframe();
@@ -287,10 +298,7 @@ void ArticulatedActor::pose(World& world, double seconds)
         if (sit_.step(pose_)) {
             sitting_ = false;
             seated_ = true;
-            activity_ = Activity::Idle;
-            busy_ = false;
-            world.reachEnded(*this, gesture_, Affine(sit_.pelvis(pose_).matrix()), sit_.error().millimetres,
-                             sit_.error().degrees);
+            endReach(world, sit_.pelvis(pose_), sit_.error());
         }
         return;
     }
@@ -308,10 +316,7 @@ void ArticulatedActor::pose(World& world, double seconds)
             reached_ = true;
             const Gesture& g = world.gesture(gesture_.instance, gesture_.gesture);
             following_ = g.follow && !g.part.empty();
-            activity_ = Activity::Idle;
-            busy_ = false;
-            world.reachEnded(*this, gesture_, Affine(push_.hand().matrix()), push_.reachError().millimetres,
-                             push_.reachError().degrees);
+            endReach(world, push_.hand(), push_.reachError());
         }
         return;
     }
@@ -341,9 +346,7 @@ void ArticulatedActor::pose(World& world, double seconds)
     pose_.angles = angles;
     if (keyframe_ && !keyDone_ && !(keyTime_ < keyframe_->duration())) {
         keyDone_ = true;
-        activity_ = Activity::Idle;
-        busy_ = false;
-        world.reachEnded(*this, gesture_, Affine(handFrame(gesture_.hand == Hand::Left ? 0 : 1).matrix()), 0, 0);
+        endReach(world, handFrame(gesture_.hand == Hand::Left ? 0 : 1), {});
     }
     if (activity_ == Activity::Walking && blend_ == 0)
         plantFeet();

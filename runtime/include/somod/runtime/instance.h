@@ -124,6 +124,8 @@ private:
     };
     std::unique_ptr<Taken> taken_;
     Taken& taken();
+    // The ride of `part`, or null (none without a take).
+    const Ride* findRide(std::uint32_t part) const;
 };
 
 }  // namespace somod::runtime

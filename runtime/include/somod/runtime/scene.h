@@ -153,6 +153,7 @@ private:
     void traceGesture(const SmartObjUser& user, const GestureTask& task, std::string_view event, double errorMm = 0,
                       double errorDeg = 0);
     Thread* requestThread(const SmartObjUser& user);
+    std::optional<std::uint32_t> gesturePart(const GestureTask& task) const;
     void refuseGesture(const SmartObjUser& user, std::string reason);
 
     SceneOptions options_;

@@ -92,6 +92,7 @@ private:
     void arrive();
     void stopGesture();
     void standUp();
+    void endReach(World& world, const Eigen::Isometry3d& frame, const actor::ReachError& error);
     // The posture this frame from what the actor does, blended from the last source's.
     void pose(World& world, double seconds);
     void startBlend();
