@@ -44,6 +44,7 @@ target_sources(somod_editor PRIVATE
   view/picking.cpp
   view/qt3dmeshes.cpp
   view/rendermesh.cpp
+  view/shading.cpp
   view/shapes.cpp
   view/viewmath.cpp
 )

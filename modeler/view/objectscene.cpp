@@ -1,8 +1,8 @@
 #include "objectscene.h"
 
+#include <Qt3DCore/QBuffer>
 #include <Qt3DCore/QEntity>
 #include <Qt3DCore/QTransform>
-#include <Qt3DExtras/QPhongMaterial>
 #include <Qt3DRender/QEffect>
 #include <Qt3DRender/QGeometryRenderer>
 #include <Qt3DRender/QMaterial>
@@ -10,6 +10,7 @@
 
 #include "picking.h"
 #include "qt3dmeshes.h"
+#include "shading.h"
 #include "shapes.h"
 #include "viewmath.h"
 
@@ -25,9 +26,25 @@ const QColor rightHandColor(200, 150, 200);
 ObjectScene::ObjectScene(Qt3DCore::QEntity* root, PartGeometry& geometry) : root_(root), geometry_(geometry)
 {
     arrow_ = makeShape(arrowMesh(400, positionColor));
-    phong_ = new Qt3DExtras::QPhongMaterial(root_);
-    phong_->setShininess(40);
-    phong_->setSpecular(QColor(40, 40, 40));
+    effect_ = makeShadedEffect(40, QColor(40, 40, 40), root_);
+    instanceBuffer_ = new Qt3DCore::QBuffer(root_);
+    setPlacements({{}});
+}
+
+void ObjectScene::setPlacements(const std::vector<QMatrix4x4>& placements)
+{
+    placements_ = placements.empty() ? std::vector<QMatrix4x4>{{}} : placements;
+    // Every copy relative to the first, which is where the entities' transforms put it.
+    const QMatrix4x4 first = placements_.front().inverted();
+    QByteArray data(qsizetype(placements_.size() * 16 * sizeof(float)), Qt::Uninitialized);
+    auto* out = reinterpret_cast<float*>(data.data());
+    relative_.clear();
+    for (const auto& placement : placements_) {
+        relative_.push_back(placement * first);
+        std::copy_n(relative_.back().constData(), 16, out);
+        out += 16;
+    }
+    instanceBuffer_->setData(data);
 }
 
 QColor SceneItem::colorOf(std::size_t piece) const
@@ -43,6 +60,7 @@ Qt3DRender::QGeometryRenderer* ObjectScene::rendererOf(const SharedMesh& mesh)
     if (!entry.second) {
         entry.first = mesh;
         entry.second = makeRenderer(*mesh, root_);
+        addInstancePlacements(entry.second, instanceBuffer_);
     }
     return entry.second;
 }
@@ -57,11 +75,10 @@ SharedShape ObjectScene::handOf(const Gesture& gesture)
     return hand;
 }
 
-void ObjectScene::add(const ItemId& id, int instance, const SharedShape& shape)
+void ObjectScene::add(const ItemId& id, const SharedShape& shape)
 {
     SceneItem item;
     item.id = id;
-    item.instance = instance;
     item.shape = shape;
     item.entity = new Qt3DCore::QEntity(itemsRoot_);
     item.transform = new Qt3DCore::QTransform(item.entity);
@@ -73,12 +90,15 @@ void ObjectScene::add(const ItemId& id, int instance, const SharedShape& shape)
         // A material of its own (materials shared between entities left all but the first
         // entity undrawn with Qt 6.4's OpenGL renderer) on the shared Phong effect.
         auto* material = new Qt3DRender::QMaterial(piece);
-        material->setEffect(phong_->effect());
+        material->setEffect(effect_);
         item.diffuse.push_back(new Qt3DRender::QParameter(QStringLiteral("kd"), QColor(), material));
         item.ambient.push_back(new Qt3DRender::QParameter(QStringLiteral("ka"), QColor(), material));
         material->addParameter(item.diffuse.back());
         material->addParameter(item.ambient.back());
-        piece->addComponent(rendererOf(mesh));
+        // Positions and gestures are the edited object's: only its first copy shows them.
+        auto* renderer = rendererOf(mesh);
+        renderer->setInstanceCount(id.kind == FeatureKind::Part ? int(placements_.size()) : 1);
+        piece->addComponent(renderer);
         piece->addComponent(material);
         item.pieces.push_back(piece);
     }
@@ -92,21 +112,19 @@ void ObjectScene::rebuild(const SmartObject& object, const QString& objectFile, 
     itemsRoot_ = new Qt3DCore::QEntity(root_);
     items_.clear();
     warnings_.clear();
-    placements_ = placements.empty() ? std::vector<QMatrix4x4>{{}} : placements;
+    setPlacements(placements);
     std::vector<SharedShape> partShapes;
     for (const auto& part : object.parts) {
         partShapes.push_back(geometry_.shape(part, objectFile));
         for (const auto& warning : geometry_.warnings(part, objectFile))
             warnings_ << QString("part '%1': %2").arg(QString::fromStdString(part.name), warning);
     }
-    for (int instance = 0; instance < int(placements_.size()); ++instance) {
-        for (std::size_t i = 0; i < object.parts.size(); ++i)
-            add({FeatureKind::Part, int(i)}, instance, partShapes[i]);
-        for (std::size_t i = 0; i < object.positions.size(); ++i)
-            add({FeatureKind::Position, int(i)}, instance, arrow_);
-        for (std::size_t i = 0; i < object.gestures.size(); ++i)
-            add({FeatureKind::Gesture, int(i)}, instance, handOf(object.gestures[i]));
-    }
+    for (std::size_t i = 0; i < object.parts.size(); ++i)
+        add({FeatureKind::Part, int(i)}, partShapes[i]);
+    for (std::size_t i = 0; i < object.positions.size(); ++i)
+        add({FeatureKind::Position, int(i)}, arrow_);
+    for (std::size_t i = 0; i < object.gestures.size(); ++i)
+        add({FeatureKind::Gesture, int(i)}, handOf(object.gestures[i]));
     // Renderers of meshes no longer shown go (the cache holds the last reference).
     for (auto it = renderers_.begin(); it != renderers_.end();) {
         if (it->second.first.use_count() == 1) {
@@ -143,7 +161,7 @@ void ObjectScene::place(const SmartObject& object, const std::vector<QMatrix4x4>
             break;
         default: break;
         }
-        item.world = placements_[std::size_t(item.instance)] * world;
+        item.world = placements_.front() * world;
         item.transform->setMatrix(item.world);
     }
 }
@@ -151,7 +169,7 @@ void ObjectScene::place(const SmartObject& object, const std::vector<QMatrix4x4>
 void ObjectScene::preview(const ItemId& id, const QMatrix4x4& world)
 {
     for (auto& item : items_)
-        if (item.id == id && item.instance == 0) {
+        if (item.id == id) {
             item.world = world;
             item.transform->setMatrix(world);
         }
@@ -181,7 +199,7 @@ void ObjectScene::setHighlight(std::optional<ItemId> id)
 const SceneItem* ObjectScene::find(const ItemId& id) const
 {
     for (const auto& item : items_)
-        if (item.id == id && item.instance == 0)
+        if (item.id == id)
             return &item;
     return nullptr;
 }
@@ -191,8 +209,6 @@ std::optional<ItemId> ObjectScene::pick(const QVector3D& origin, const QVector3D
     std::optional<ItemId> best;
     float nearest = 0;
     for (const auto& item : items_) {
-        if (item.instance != 0)
-            continue;
         for (const auto& mesh : item.shape->meshes) {
             const auto hit = intersect(*mesh, item.world, origin, direction);
             if (hit && (!best || *hit < nearest)) {
@@ -204,15 +220,16 @@ std::optional<ItemId> ObjectScene::pick(const QVector3D& origin, const QVector3D
     return best;
 }
 
-Bounds ObjectScene::bounds(const SceneItem& item) const
+Bounds ObjectScene::bounds(const SceneItem& item, const QMatrix4x4& copy) const
 {
     Bounds b;
     const auto& m = item.shape->bounds;
     if (m.empty)
         return b;
+    const QMatrix4x4 world = copy * item.world;
     for (int c = 0; c < 8; ++c)
-        b.add(item.world.map(QVector3D(c & 1 ? m.max.x() : m.min.x(), c & 2 ? m.max.y() : m.min.y(),
-                                       c & 4 ? m.max.z() : m.min.z())));
+        b.add(world.map(QVector3D(c & 1 ? m.max.x() : m.min.x(), c & 2 ? m.max.y() : m.min.y(),
+                                  c & 4 ? m.max.z() : m.min.z())));
     return b;
 }
 
@@ -220,7 +237,8 @@ Bounds ObjectScene::bounds() const
 {
     Bounds b;
     for (const auto& item : items_)
-        b.add(bounds(item));
+        for (const auto& copy : relative_)
+            b.add(bounds(item, copy));
     return b;
 }
 

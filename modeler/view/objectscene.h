@@ -13,13 +13,12 @@
 #include "somod/common/smartobject.h"
 
 namespace Qt3DCore {
+class QBuffer;
 class QEntity;
 class QTransform;
 }  // namespace Qt3DCore
-namespace Qt3DExtras {
-class QPhongMaterial;
-}
 namespace Qt3DRender {
+class QEffect;
 class QGeometryRenderer;
 class QParameter;
 }  // namespace Qt3DRender
@@ -33,12 +32,12 @@ struct ItemId {
     friend bool operator==(const ItemId&, const ItemId&) = default;
 };
 
-// One drawn feature: a part with its mesh, a position's arrow, a gesture's hand.
+// One drawn feature: a part with its mesh, a position's arrow, a gesture's hand; drawn once
+// at every placement of the scene by one instanced draw per mesh.
 struct SceneItem {
     ItemId id;
-    int instance = 0;
     SharedShape shape;
-    QMatrix4x4 world;  // where it is drawn, in object coordinates (times its instance's placement)
+    QMatrix4x4 world;  // where its first copy is drawn: object coordinates times the first placement
     Qt3DCore::QEntity* entity = nullptr;
     Qt3DCore::QTransform* transform = nullptr;
     std::vector<Qt3DCore::QEntity*> pieces;               // one per mesh of the shape
@@ -59,7 +58,8 @@ public:
     ObjectScene& operator=(const ObjectScene&) = delete;
 
     // Everything again; parts' files are relative to the folder of `objectFile`;
-    // `placements`: one copy of the object at each (the benchmark's scene).
+    // `placements`: one copy of the object at each (the benchmark's scene), drawn by GPU
+    // instancing; the first copy is the one picked (the highlight shows on every copy).
     void rebuild(const SmartObject& object, const QString& objectFile, const std::vector<QMatrix4x4>& placements = {{}});
     // Only the matrices; `motions` moves parts (a previewed command, partWorlds).
     void place(const SmartObject& object, const std::vector<QMatrix4x4>& motions = {});
@@ -72,24 +72,29 @@ public:
 
     const std::vector<SceneItem>& items() const { return items_; }
     const SceneItem* find(const ItemId& id) const;
-    // The nearest item of the first instance along a ray, if any.
+    // The nearest item of the first copy along a ray, if any.
     std::optional<ItemId> pick(const QVector3D& origin, const QVector3D& direction) const;
+    // Of every copy; of one item's first copy, or of its copy at placement `copy` relative to the first.
     Bounds bounds() const;
-    Bounds bounds(const SceneItem& item) const;
+    Bounds bounds(const SceneItem& item, const QMatrix4x4& copy = {}) const;
     // Parts shown as placeholders, and why.
     const QStringList& warnings() const { return warnings_; }
 
 private:
     Qt3DRender::QGeometryRenderer* rendererOf(const SharedMesh& mesh);
     SharedShape handOf(const Gesture& gesture);
-    void add(const ItemId& id, int instance, const SharedShape& shape);
+    void add(const ItemId& id, const SharedShape& shape);
+    void setPlacements(const std::vector<QMatrix4x4>& placements);
     void applyColor(SceneItem& item, bool highlighted);
 
     Qt3DCore::QEntity* root_;
     Qt3DCore::QEntity* itemsRoot_ = nullptr;
-    // Its effect is every item's: a Phong material of its own per entity would bring twenty
-    // nodes (effect, techniques, passes, shaders) each.
-    Qt3DExtras::QPhongMaterial* phong_ = nullptr;
+    // Every item's effect (a Phong material of its own per entity would bring twenty nodes:
+    // effect, techniques, passes, shaders).
+    Qt3DRender::QEffect* effect_ = nullptr;
+    // The placements relative to the first, as the instanced draws read them.
+    Qt3DCore::QBuffer* instanceBuffer_ = nullptr;
+    std::vector<QMatrix4x4> relative_;
     PartGeometry& geometry_;
     std::map<const RenderMesh*, std::pair<SharedMesh, Qt3DRender::QGeometryRenderer*>> renderers_;
     std::map<int, SharedShape> hands_;

@@ -1,5 +1,7 @@
 #include "qt3dmeshes.h"
 
+#include "shading.h"
+
 #include <Qt3DCore/QAttribute>
 #include <Qt3DCore/QBuffer>
 #include <Qt3DCore/QEntity>
@@ -59,6 +61,23 @@ Qt3DRender::QGeometryRenderer* makeRenderer(const RenderMesh& mesh, Qt3DCore::QN
     renderer->setGeometry(geometry);
     renderer->setPrimitiveType(Qt3DRender::QGeometryRenderer::Triangles);
     return renderer;
+}
+
+void addInstancePlacements(Qt3DRender::QGeometryRenderer* renderer, Qt3DCore::QBuffer* placements)
+{
+    auto* geometry = renderer->geometry();
+    for (int column = 0; column < 4; ++column) {
+        auto* attribute = new Qt3DCore::QAttribute(geometry);
+        attribute->setName(QString::fromLatin1(instancePlacementAttributes[column]));
+        attribute->setAttributeType(Qt3DCore::QAttribute::VertexAttribute);
+        attribute->setVertexBaseType(Qt3DCore::QAttribute::Float);
+        attribute->setVertexSize(4);
+        attribute->setBuffer(placements);
+        attribute->setByteStride(16 * sizeof(float));
+        attribute->setByteOffset(uint(column) * 4 * uint(sizeof(float)));
+        attribute->setDivisor(1);
+        geometry->addAttribute(attribute);
+    }
 }
 
 void Lines::add(const QVector3D& a, const QVector3D& b, const QColor& color)

@@ -7,6 +7,7 @@
 #include "rendermesh.h"
 
 namespace Qt3DCore {
+class QBuffer;
 class QEntity;
 class QNode;
 }  // namespace Qt3DCore
@@ -19,6 +20,11 @@ namespace somod::view {
 // A RenderMesh as a Qt3D geometry renderer (positions, normals, indices), owned by `parent`.
 // One renderer may be a component of many entities.
 Qt3DRender::QGeometryRenderer* makeRenderer(const RenderMesh& mesh, Qt3DCore::QNode* parent);
+
+// Gives a renderer of makeRenderer the per-instance placements of the shaded effect
+// (shading.h): `placements` holds one column-major 4x4 float matrix per instance; the
+// renderer's instance count says how many of them are drawn.
+void addInstancePlacements(Qt3DRender::QGeometryRenderer* renderer, Qt3DCore::QBuffer* placements);
 
 // Coloured line segments (pairs of points), unlit.
 struct Lines {

@@ -106,6 +106,42 @@ private slots:
         view_->grabWithView(window_.get()).save(QString(SOMOD_SCREENSHOTS) + "/view-window-" + name + ".png");
     }
 
+    // Copies of the object (a scene of many) are drawn by instancing: the parts of each copy,
+    // the positions and gestures of the first only; the scene keeps one item per feature.
+    void copiesShowTheirPartsAndOnlyTheFirstItsGlyphs()
+    {
+        QVERIFY(window_->openFile(sourcePath("templates/desk/desk.so")));
+        const auto& object = window_->document()->object();
+        const QVector3D offset(3000, 0, 0);
+        QMatrix4x4 copy;
+        copy.translate(offset);
+        view_->scene().rebuild(object, window_->document()->fileName(), {QMatrix4x4(), copy});
+        QCOMPARE(view_->scene().items().size(), object.parts.size() + object.positions.size() + object.gestures.size());
+        QVERIFY(view_->scene().bounds().max.x() > view_->scene().bounds(*view_->scene().find({FeatureKind::Part, 0})).max.x() + 2000);
+        view_->setStandardView(OrbitCamera::Standard::Iso);
+        view_->frameAll();
+        const QImage frame = view_->capture();
+        QVERIFY(!frame.isNull());
+        QDir().mkpath(SOMOD_SCREENSHOTS);
+        frame.save(QString(SOMOD_SCREENSHOTS) + "/view-copies.png");
+        const auto pixelAt = [&](const QVector3D& point) {
+            return frame.pixel((view_->project(point) * frame.devicePixelRatio()).toPoint());
+        };
+        const auto background = [](QRgb p) { return std::abs(qRed(p) - 236) < 8 && std::abs(qBlue(p) - 242) < 8; };
+        const auto green = [](QRgb p) { return qGreen(p) > qRed(p) + 50 && qGreen(p) > qBlue(p) + 30; };
+        // The desk's top, in both copies (half-way between its centre and a corner, off the handles).
+        const Bounds desk = view_->scene().bounds(*view_->scene().find({FeatureKind::Part, 0}));
+        const QVector3D body((desk.center().x() + desk.max.x()) / 2, desk.max.y() - 1, (desk.center().z() + desk.max.z()) / 2);
+        QVERIFY2(!background(pixelAt(body)), qPrintable(QColor(pixelAt(body)).name()));
+        QVERIFY2(!background(pixelAt(body + offset)), qPrintable(QColor(pixelAt(body + offset)).name()));
+        // A position's arrow: on the first copy only.
+        const auto* arrow = view_->scene().find({FeatureKind::Position, 0});
+        QVERIFY(arrow);
+        const QVector3D tip = arrow->world.map(QVector3D(0, 2, -60));  // on its disc, behind the shaft
+        QVERIFY2(green(pixelAt(tip)), qPrintable(QColor(pixelAt(tip)).name()));
+        QVERIFY2(!green(pixelAt(tip + offset)), qPrintable(QColor(pixelAt(tip + offset)).name()));
+    }
+
     // A click on a part, a position and a gesture selects it in its list.
     void aClickSelectsTheFeatureInTheList()
     {

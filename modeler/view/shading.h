@@ -1,0 +1,28 @@
+#pragma once
+
+#include <QColor>
+
+namespace Qt3DCore {
+class QNode;
+}
+namespace Qt3DRender {
+class QEffect;
+}
+
+namespace somod::view {
+
+// The one effect every part, position and hand is drawn with: Qt3D's Phong model (the same
+// formula, the scene's own directional lights) computed per vertex and interpolated
+// (Gouraud), so that a pixel costs next to nothing: QPhongMaterial's per-pixel loop over
+// eight lights made most of a frame under software OpenGL. Faces are flat and the lights
+// directional, so only the small highlights differ from per-pixel lighting. Each entity's
+// material gives its colours as the parameters `kd` and `ka`. The vertex shader also takes a per-instance placement (the attributes
+// `placementColumn0` to `3`, instancePlacementAttributes): a renderer drawn with an instance
+// count draws one copy of its entity at each placement.
+Qt3DRender::QEffect* makeShadedEffect(float shininess, const QColor& specular, Qt3DCore::QNode* parent);
+
+// The names of the four columns of the per-instance placement matrix.
+inline constexpr const char* instancePlacementAttributes[4] = {"placementColumn0", "placementColumn1",
+                                                               "placementColumn2", "placementColumn3"};
+
+}  // namespace somod::view
