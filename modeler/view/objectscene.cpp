@@ -20,6 +20,7 @@ namespace {
 const QColor positionColor(40, 150, 70);
 const QColor leftHandColor(225, 170, 140);
 const QColor rightHandColor(200, 150, 200);
+const QColor seatColor(110, 140, 205);
 
 }  // namespace
 
@@ -65,8 +66,13 @@ Qt3DRender::QGeometryRenderer* ObjectScene::rendererOf(const SharedMesh& mesh)
     return entry.second;
 }
 
-SharedShape ObjectScene::handOf(const Gesture& gesture)
+SharedShape ObjectScene::gestureShape(const Gesture& gesture)
 {
+    if (gesture.algorithm == "Sit") {
+        if (!seat_)
+            seat_ = makeShape(seatMesh(seatColor));
+        return seat_;
+    }
     const auto shape = handShapeOf(gesture.handShape);
     const bool right = gesture.modeledFor == Hand::Right;
     auto& hand = hands_[int(shape) * 2 + int(right)];
@@ -124,7 +130,7 @@ void ObjectScene::rebuild(const SmartObject& object, const QString& objectFile, 
     for (std::size_t i = 0; i < object.positions.size(); ++i)
         add({FeatureKind::Position, int(i)}, arrow_);
     for (std::size_t i = 0; i < object.gestures.size(); ++i)
-        add({FeatureKind::Gesture, int(i)}, handOf(object.gestures[i]));
+        add({FeatureKind::Gesture, int(i)}, gestureShape(object.gestures[i]));
     // Renderers of meshes no longer shown go (the cache holds the last reference).
     for (auto it = renderers_.begin(); it != renderers_.end();) {
         if (it->second.first.use_count() == 1) {

@@ -82,7 +82,8 @@ public:
 
 private:
     Qt3DRender::QGeometryRenderer* rendererOf(const SharedMesh& mesh);
-    SharedShape handOf(const Gesture& gesture);
+    // A hand of the gesture's shape at its hand matrix; a seat for a Sit gesture.
+    SharedShape gestureShape(const Gesture& gesture);
     void add(const ItemId& id, const SharedShape& shape);
     void setPlacements(const std::vector<QMatrix4x4>& placements);
     void applyColor(SceneItem& item, bool highlighted);
@@ -99,6 +100,7 @@ private:
     std::map<const RenderMesh*, std::pair<SharedMesh, Qt3DRender::QGeometryRenderer*>> renderers_;
     std::map<int, SharedShape> hands_;
     SharedShape arrow_;
+    SharedShape seat_;
     std::vector<SceneItem> items_;
     std::vector<QMatrix4x4> placements_;
     std::optional<ItemId> highlight_;

@@ -147,6 +147,16 @@ RenderMesh handMesh(HandShape shape, bool rightHand, const QColor& color)
     return mesh;
 }
 
+RenderMesh seatMesh(const QColor& color)
+{
+    MeshBuilder b;
+    b.box({-170, -30, -130}, {170, 0, 130});
+    b.cylinder({0, 10, 0}, {0, 10, 240}, 12, 12, 12);
+    b.cylinder({0, 10, 240}, {0, 10, 330}, 36, 0, 16);
+    b.box({-150, 40, -170}, {150, 160, -140});
+    return b.build(color);
+}
+
 RenderMesh arrowMesh(float length, const QColor& color)
 {
     MeshBuilder b;

@@ -31,6 +31,10 @@ HandShape handShapeOf(const std::string& name);
 // (-z for a right hand), the place where the fingers close at the origin and the wrist
 // 120 mm behind it along -x. About 190 mm long.
 RenderMesh handMesh(HandShape shape, bool rightHand, const QColor& color);
+// Where a Sit gesture puts the pelvis, in the seat's frame (x left, y up, z forward, the
+// origin where the pelvis goes): a cushion the width of the hips under the origin, the thighs'
+// direction as an arrow along +z, and a backrest bar behind.
+RenderMesh seatMesh(const QColor& color);
 // An arrow of `length` along +z from the origin (a position's direction).
 RenderMesh arrowMesh(float length, const QColor& color);
 // A placeholder box for a part whose geometry cannot be shown.

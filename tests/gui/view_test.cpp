@@ -142,6 +142,20 @@ private slots:
         QVERIFY2(!green(pixelAt(tip + offset)), qPrintable(QColor(pixelAt(tip + offset)).name()));
     }
 
+    // A Sit gesture's matrix is where the pelvis goes: the view draws a seat there, hip-wide
+    // along the seat's x, not a hand.
+    void aSitGestureIsDrawnAsASeat()
+    {
+        QVERIFY(window_->openFile(sourcePath("templates/chair/chair.so")));
+        const auto& gestures = window_->document()->object().gestures;
+        const auto sit = std::find_if(gestures.begin(), gestures.end(), [](const Gesture& g) { return g.algorithm == "Sit"; });
+        QVERIFY(sit != gestures.end());
+        const auto* item = view_->scene().find({FeatureKind::Gesture, int(sit - gestures.begin())});
+        QVERIFY(item);
+        QCOMPARE(item->shape->bounds.size().x(), 340.f);
+        QVERIFY(item->shape->bounds.max.z() > 300);  // the arrow the thighs point along
+    }
+
     // A click on a part, a position and a gesture selects it in its list.
     void aClickSelectsTheFeatureInTheList()
     {
