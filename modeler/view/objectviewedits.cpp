@@ -32,7 +32,7 @@ void ObjectView::showDrag(const Displacement& step)
     previewDisplacement(steps);
 }
 
-// Draws the selection displaced by `steps` (and a part's children with it); the document
+// Draws the selection displaced by `steps` (a part with the parts below it); the document
 // is not touched.
 void ObjectView::previewDisplacement(const std::vector<Displacement>& steps)
 {
@@ -44,7 +44,10 @@ void ObjectView::previewDisplacement(const std::vector<Displacement>& steps)
         if (step.isNone())
             continue;
         switch (selection_->kind) {
-        case FeatureKind::Part: moved.parts[i].matrix = displacedPartMatrix(moved, selection_->index, {step}); break;
+        case FeatureKind::Part:
+            for (const int p : partSubtree(moved, selection_->index))
+                moved.parts[std::size_t(p)].matrix = displacedPartMatrix(moved, p, {step});
+            break;
         case FeatureKind::Position: moved.positions[i] = displacedPosition(moved.positions[i], step); break;
         case FeatureKind::Gesture:
             moved.gestures[i].handMatrix = displacedHandMatrix(moved.gestures[i].handMatrix, step);
@@ -73,10 +76,22 @@ void ObjectView::commit(const Displacement& step)
             replace();
             return;
         }
-        auto part = object.parts[i];
-        part.matrix = displacedPartMatrix(object, index, {step});
-        editor::changeFeature<FeatureKind::Part>(
-            document_, index, part, (turn ? tr("Turn part '%1'") : tr("Move part '%1'")).arg(name(part.name)));
+        // Matrices are in object coordinates: the parts below this one move with it, all in
+        // one undo step.
+        const QString text = (turn ? tr("Turn part '%1'") : tr("Move part '%1'")).arg(name(object.parts[i].name));
+        const auto subtree = partSubtree(object, index);
+        std::vector<Part> moved;
+        for (const int p : subtree) {
+            moved.push_back(object.parts[std::size_t(p)]);
+            moved.back().matrix = displacedPartMatrix(object, p, {step});
+        }
+        auto* stack = document_->undoStack();
+        if (subtree.size() > 1)
+            stack->beginMacro(text);
+        for (std::size_t k = 0; k < subtree.size(); ++k)
+            editor::changeFeature<FeatureKind::Part>(document_, subtree[k], moved[k], text);
+        if (subtree.size() > 1)
+            stack->endMacro();
         break;
     }
     case FeatureKind::Position: {

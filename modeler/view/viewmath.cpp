@@ -60,23 +60,41 @@ std::vector<int> partParents(const SmartObject& object)
     return parents;
 }
 
-std::vector<QMatrix4x4> partWorlds(const SmartObject& object, const std::vector<QMatrix4x4>& motions)
+std::vector<int> partSubtree(const SmartObject& object, int part)
 {
     const auto parents = partParents(object);
-    std::vector<QMatrix4x4> worlds(object.parts.size());
+    std::vector<int> subtree;
+    for (int i = 0; i < int(parents.size()); ++i)
+        for (int p = i; p >= 0; p = parents[std::size_t(p)])
+            if (p == part) {
+                subtree.push_back(i);
+                break;
+            }
+    return subtree;
+}
+
+std::vector<QMatrix4x4> partWorlds(const SmartObject& object, const std::vector<QMatrix4x4>& motions)
+{
+    // As the runtime has it (Instance::displacement): a part's displacement from where it
+    // rests is D = D(parent) * M * motion * M^-1, and it is drawn at D * M.
+    const auto parents = partParents(object);
+    std::vector<QMatrix4x4> displacements(object.parts.size());
     std::vector<char> done(object.parts.size(), 0);
-    const auto world = [&](auto&& self, std::size_t i) -> const QMatrix4x4& {
+    const auto displacement = [&](auto&& self, std::size_t i) -> const QMatrix4x4& {
         if (!done[i]) {
-            QMatrix4x4 own = toQt(object.parts[i].matrix);
-            if (i < motions.size())
-                own = own * motions[i];
-            worlds[i] = parents[i] >= 0 ? self(self, std::size_t(parents[i])) * own : own;
+            QMatrix4x4 own;
+            if (i < motions.size() && !motions[i].isIdentity()) {
+                const QMatrix4x4 rest = toQt(object.parts[i].matrix);
+                own = rest * motions[i] * rest.inverted();
+            }
+            displacements[i] = parents[i] >= 0 ? self(self, std::size_t(parents[i])) * own : own;
             done[i] = 1;
         }
-        return worlds[i];
+        return displacements[i];
     };
+    std::vector<QMatrix4x4> worlds(object.parts.size());
     for (std::size_t i = 0; i < worlds.size(); ++i)
-        world(world, i);
+        worlds[i] = displacement(displacement, i) * toQt(object.parts[i].matrix);
     return worlds;
 }
 
@@ -157,13 +175,11 @@ Matrix4 fileMatrix(const runtime::Affine& affine)
     return out;
 }
 
+// Where a part rests, in object coordinates: its positioning matrix (thesis table 4.1: "in
+// relation to the object's skeleton root"; the hierarchy says whose motion it follows).
 runtime::Affine restWorld(const SmartObject& object, int part)
 {
-    const auto parents = partParents(object);
-    runtime::Affine world = runtime::Affine::Identity();
-    for (int p = part; p >= 0; p = parents[std::size_t(p)])
-        world = runtime::toAffine(object.parts[std::size_t(p)].matrix) * world;
-    return world;
+    return runtime::toAffine(object.parts[std::size_t(part)].matrix);
 }
 
 }  // namespace
@@ -176,10 +192,7 @@ QMatrix4x4 Displacement::matrix() const
 Matrix4 displacedPartMatrix(const SmartObject& object, int part, const std::vector<Displacement>& steps)
 {
     const auto& own = object.parts[std::size_t(part)].matrix;
-    const runtime::Affine world = restWorld(object, part);
-    const runtime::Affine parent = world * runtime::toAffine(own).inverse();
-    const runtime::Affine moved = parent.inverse() * affineOf(steps) * world;
-    Matrix4 out = fileMatrix(moved);
+    Matrix4 out = fileMatrix(affineOf(steps) * restWorld(object, part));
     // A translation leaves the rotation rows as they were, to the last bit.
     bool translations = true;
     for (const auto& step : steps)

@@ -19,9 +19,14 @@ inline Vec3 toVec3(const QVector3D& v) { return {double(v.x()), double(v.y()), d
 // Each part's index of its parent (-1 for a root or an unknown parent; a cycle is cut).
 std::vector<int> partParents(const SmartObject& object);
 
-// Each part's matrix in object coordinates: its parent's, times its own, times its motion
-// (the actions of a previewed command, taken in the part's own frame as the runtime does;
-// `motions` empty: at rest).
+// `part` and every part below it in the hierarchy, in index order.
+std::vector<int> partSubtree(const SmartObject& object, int part);
+
+// Where each part is drawn, in object coordinates. A positioning matrix M is in object
+// coordinates (thesis table 4.1), and the hierarchy says whose motion a part follows: a
+// part's motion (the actions of a previewed command, taken in its own frame) displaces it by
+// M * motion * M^-1, carried by its parent's displacement, and it is drawn at that
+// displacement times M, as the runtime places it (`motions` empty: at rest, at M).
 std::vector<QMatrix4x4> partWorlds(const SmartObject& object, const std::vector<QMatrix4x4>& motions = {});
 
 // The motion of every part while command `name` runs at `s` in [0, 1] (from its lines' ini
@@ -45,7 +50,8 @@ struct Displacement {
 };
 
 // What a displacement makes of a feature, computed in double precision (entries a
-// displacement leaves alone stay exactly as they were).
+// displacement leaves alone stay exactly as they were). A part's matrix M becomes D * M: it
+// is in object coordinates, so a part's children follow it only if they are displaced too.
 Matrix4 displacedPartMatrix(const SmartObject& object, int part, const std::vector<Displacement>& steps);
 Position displacedPosition(Position position, const Displacement& step);
 Matrix4 displacedHandMatrix(const Matrix4& hand, const Displacement& step);

@@ -34,6 +34,8 @@ somod_gui_test(mainwindow_test mainwindow_test.cpp)
 # The 3D view (modeler/view): templates drawn, picking, highlighting, manipulators, references.
 find_package(Qt6 6.4 REQUIRED COMPONENTS 3DCore 3DRender 3DExtras)
 somod_gui_test(view_test view_test.cpp)
+# It checks the view against the runtime: a child part drawn where a simulation puts it.
+target_link_libraries(view_test PRIVATE somod::runtime)
 somod_gui_test(buildautodoor_test buildautodoor_test.cpp designer.cpp)
 somod_gui_test(undoredo_test undoredo_test.cpp designer.cpp)
 somod_gui_test(screenshots_test screenshots_test.cpp designer.cpp)

@@ -1,6 +1,11 @@
 // The 3D view as a designer uses it: the templates drawn, a click selects in the lists, the
 // lists highlight in the view, a manipulator drag is one undo step, an action is defined by
 // displacing a part, a command previews, and pictures from fixed cameras match references.
+// The runtime first: Qt's `slots` keyword would otherwise rename its member functions.
+#include "somod/runtime/definition.h"
+#include "somod/runtime/scene.h"
+#include "somod/runtime/transform.h"
+
 #include <QAction>
 #include <QDir>
 #include <QDoubleSpinBox>
@@ -15,6 +20,7 @@
 #include "mainwindow.h"
 #include "objectview.h"
 #include "picking.h"
+#include "viewmath.h"
 
 using namespace somod;
 using namespace somod::editor;
@@ -229,6 +235,65 @@ private slots:
         document->undoStack()->undo();
         QVERIFY(document->object().parts[6].matrix == before);
         QCOMPARE(view_->scene().find({FeatureKind::Part, 6})->world(0, 3), float(before.values[12]));
+    }
+
+    // A part below another, both placed off the origin and the parent turned by a command:
+    // the view draws the child where a simulation puts it, and a drag of the parent moves
+    // the child with it, in one undo step.
+    void aChildPartIsWhereTheRuntimePutsIt()
+    {
+        const QString file = folder_.path() + "/nested.so";
+        QFile out(file);
+        QVERIFY(out.open(QIODevice::WriteOnly));
+        out.write("SMART OBJECT DESCRIPTION\nPARTS\nbase base.iv\narm arm.iv\nEND\n"
+                  "HIERARCHY\nbase arm\nEND\n"
+                  "MATRICES\nbase 0 0 -1 0\n 0 1 0 0\n 1 0 0 0\n 500 0 0 1\n"
+                  "arm 1 0 0 0\n 0 1 0 0\n 0 0 1 0\n 800 300 100 1\nEND\n"
+                  "ACTIONS\nswing rotation\n0 0 200 0 1 0 1.2\nEND\n"
+                  "COMMANDS\ngo swing base 0 1 0.25\nEND\n"
+                  "BEHAVIORS :\nBEHAVIOR run\n  DoCmd go\nEND\nEND\n");
+        out.close();
+        QVERIFY(window_->openFile(file));
+        auto* document = window_->document();
+        const SmartObject object = document->object();
+        QCOMPARE(object.parts[1].parent, std::string("base"));
+
+        std::vector<Diagnostic> diagnostics;
+        const auto definition = runtime::Definition::compile(SmartObject(object), "nested.so", diagnostics);
+        QVERIFY(definition);
+        runtime::Scene scene;
+        const auto instance = scene.place(definition, "nested", runtime::Vector::Zero(), 0);
+        std::string error;
+        QVERIFY2(scene.request(instance, "run", std::nullopt, error), error.c_str());
+        for (int frame = 0; frame < 100 && !scene.idle(); ++frame)
+            scene.step();
+        QVERIFY(scene.idle());
+        const auto worlds = partWorlds(object, commandMotions(object, "go", 1));
+        for (std::size_t p = 0; p < 2; ++p) {
+            const auto index = *definition->names().find(FeatureKind::Part, object.parts[p].name);
+            const runtime::Affine placed =
+                scene.instance(instance).partFrame(index) * runtime::toAffine(object.parts[p].matrix);
+            for (int r = 0; r < 4; ++r)
+                for (int c = 0; c < 4; ++c)
+                    QVERIFY2(std::abs(double(worlds[p](r, c)) - placed.matrix()(r, c)) < 1e-3,
+                             qPrintable(QString("part %1 (%2, %3): view %4, runtime %5")
+                                            .arg(p).arg(r).arg(c).arg(worlds[p](r, c)).arg(placed.matrix()(r, c))));
+        }
+        // The child is not where a matrix relative to its parent would put it.
+        QVERIFY((worlds[1].map(QVector3D()) - (worlds[0] * toQt(object.parts[1].matrix)).map(QVector3D())).length() > 100);
+
+        window_->select(FeatureKind::Part, 0);
+        view_->frameSelection();
+        const int steps = document->undoStack()->count();
+        dragHandle(0, 80);
+        QCOMPARE(document->undoStack()->count(), steps + 1);
+        const double moved = document->object().parts[0].matrix.values[12] - object.parts[0].matrix.values[12];
+        QVERIFY(moved > 0);
+        QCOMPARE(document->object().parts[1].matrix.values[12] - object.parts[1].matrix.values[12], moved);
+        QCOMPARE(document->object().parts[1].matrix.values[13], object.parts[1].matrix.values[13]);
+        document->undoStack()->undo();
+        QVERIFY(document->object().parts[0].matrix == object.parts[0].matrix);
+        QVERIFY(document->object().parts[1].matrix == object.parts[1].matrix);
     }
 
     // The rotate handles turn a gesture's hand about its origin, one step a drag.

@@ -37,7 +37,7 @@ PartEditor::PartEditor(Document* document, QWidget* parent)
     file_->setToolTip(tr("The geometry, relative to the object's folder"));
     browse_->setObjectName(QStringLiteral("partBrowse"));
     parent_->setObjectName(QStringLiteral("partParent"));
-    parent_->setToolTip(tr("The part this one hangs from; its placement is relative to that part"));
+    parent_->setToolTip(tr("The part whose movements this one follows; both placements are in the object's coordinates"));
     hasMass_->setObjectName(QStringLiteral("partHasMass"));
     mass_->setObjectName(QStringLiteral("partMass"));
     mass_->setSizePolicy(QSizePolicy::Fixed, QSizePolicy::Fixed);
@@ -57,7 +57,7 @@ PartEditor::PartEditor(Document* document, QWidget* parent)
     form->addRow(tr("Parent:"), parent_);
     form->addRow(hasMass_, mass_);
     form->addRow(hasCenter_, tripleRow(center_[0], center_[1], center_[2]));
-    auto* placement = new QGroupBox(tr("Placement relative to the parent"));
+    auto* placement = new QGroupBox(tr("Placement in the object"));
     auto* placementLayout = new QVBoxLayout(placement);
     placementLayout->addWidget(matrix_);
     auto* layout = layOutEditor(this, diagnostics_);

@@ -15,7 +15,7 @@ class NameChooser;
 class NumberSpinBox;
 
 // The part feature (thesis figure 4.4): geometry file, parent, mass, centre of mass and
-// the placement relative to the parent.
+// the placement (in object coordinates, docs/semantics.md).
 class PartEditor final : public FeatureEditor {
     Q_OBJECT
 public:

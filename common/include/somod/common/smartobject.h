@@ -34,8 +34,10 @@ struct Description {
     friend bool operator==(const Description&, const Description&) = default;
 };
 
-// Feature 2: a part: geometry file, place in the hierarchy, positioning matrix relative to
-// its parent, optional physical properties.
+// Feature 2: a part: geometry file, place in the hierarchy, positioning matrix, optional
+// physical properties. The matrix is in object coordinates ("in relation to the object's
+// skeleton root", thesis table 4.1), not relative to the parent: the hierarchy says whose
+// motion the part follows (docs/semantics.md, Parts).
 struct Part {
     std::string name;
     std::string file;  // relative to the object's folder
