@@ -102,6 +102,18 @@ TEST_F(MalformedGeometry, PlyHeaderWithoutEnd)
               "KiB); a placeholder box stands in for it");
 }
 
+// The magic in another case is Assimp's PLY too, and hung the same way (fuzz_geometry found
+// "pLy" in CI).
+TEST_F(MalformedGeometry, PlyHeaderWithoutEndInCapitals)
+{
+    EXPECT_EQ(warning("open.ply", "PLY\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"),
+              "open.ply:1:1: warning: cannot read the geometry: the PLY header has no 'end_header' line (in its first 64 "
+              "KiB); a placeholder box stands in for it");
+    EXPECT_EQ(warning("open.ply", "pLy\nformat ascii 1.0\nelement vertex 3\nproperty fltax3 0 1 2\n"),
+              "open.ply:1:1: warning: cannot read the geometry: the PLY header has no 'end_header' line (in its first 64 "
+              "KiB); a placeholder box stands in for it");
+}
+
 // Assimp's PLY reader makes an empty face of this, on which Debian's Assimp would abort the
 // program in its triangulation (fuzz_geometry found it).
 TEST_F(MalformedGeometry, PlyFaceListBeyondItsHeader)

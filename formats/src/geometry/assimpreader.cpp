@@ -258,7 +258,9 @@ constexpr std::size_t headLength = 64 * 1024;
 bool refusedBeforeAssimp(std::string_view head, RawGeometry& out)
 {
     out.reader = "assimp";
-    if (!head.starts_with("ply"))
+    // Assimp takes the magic in any case ("PLY", "pLy").
+    const auto lower = [](char c) { return static_cast<char>(std::tolower(static_cast<unsigned char>(c))); };
+    if (head.size() < 3 || lower(head[0]) != 'p' || lower(head[1]) != 'l' || lower(head[2]) != 'y')
         return false;
     head = head.substr(0, headLength);
     for (std::size_t at = head.find("\nend_header"); at != std::string_view::npos; at = head.find("\nend_header", at + 1)) {
