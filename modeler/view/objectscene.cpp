@@ -94,7 +94,7 @@ void ObjectScene::add(const ItemId& id, const SharedShape& shape)
         if (shape->meshes.size() > 1)
             piece = new Qt3DCore::QEntity(item.entity);
         // A material of its own (materials shared between entities left all but the first
-        // entity undrawn with Qt 6.4's OpenGL renderer) on the shared Phong effect.
+        // entity undrawn with Qt 6.4's OpenGL renderer) on the shared effect (shading.h).
         auto* material = new Qt3DRender::QMaterial(piece);
         material->setEffect(effect_);
         item.diffuse.push_back(new Qt3DRender::QParameter(QStringLiteral("kd"), QColor(), material));

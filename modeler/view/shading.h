@@ -16,9 +16,10 @@ namespace somod::view {
 // (Gouraud), so that a pixel costs next to nothing: QPhongMaterial's per-pixel loop over
 // eight lights made most of a frame under software OpenGL. Faces are flat and the lights
 // directional, so only the small highlights differ from per-pixel lighting. Each entity's
-// material gives its colours as the parameters `kd` and `ka`. The vertex shader also takes a per-instance placement (the attributes
-// `placementColumn0` to `3`, instancePlacementAttributes): a renderer drawn with an instance
-// count draws one copy of its entity at each placement.
+// material gives its colours as the parameters `kd` and `ka`. The vertex shader also takes
+// a per-instance placement (the attributes `placementColumn0` to `3`,
+// instancePlacementAttributes): a renderer drawn with an instance count draws one copy of
+// its entity at each placement.
 Qt3DRender::QEffect* makeShadedEffect(float shininess, const QColor& specular, Qt3DCore::QNode* parent);
 
 // The names of the four columns of the per-instance placement matrix.

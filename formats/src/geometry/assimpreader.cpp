@@ -259,8 +259,7 @@ bool refusedBeforeAssimp(std::string_view head, RawGeometry& out)
 {
     out.reader = "assimp";
     // Assimp takes the magic in any case ("PLY", "pLy").
-    const auto lower = [](char c) { return static_cast<char>(std::tolower(static_cast<unsigned char>(c))); };
-    if (head.size() < 3 || lower(head[0]) != 'p' || lower(head[1]) != 'l' || lower(head[2]) != 'y')
+    if (lowerExtension(head.substr(0, 3)) != "ply")
         return false;
     head = head.substr(0, headLength);
     for (std::size_t at = head.find("\nend_header"); at != std::string_view::npos; at = head.find("\nend_header", at + 1)) {
