@@ -1,21 +1,51 @@
 #!/usr/bin/env bash
-# Installs the Debian 12 packages somod needs to build and test. Safe to run again.
+# Installs the Debian 12 packages somod needs. Safe to run again.
+#
+#   scripts/install-deps.sh [run|test]         installs a set (default: test)
+#   scripts/install-deps.sh --list [run|test]  prints a set, one package a line, installs nothing
+#
+# run:  what building the programs (somod, sotool) and the libraries needs, and running somod
+#       without a display; scripts/run-example.sh installs this set.
+# test: run, and what the tests, the benchmarks' peers, the sanitizers and the fuzzers need;
+#       scripts/test-all.sh (CI) installs this set.
+# scripts/check-packages.py proves after a build that the two sets hold everything CMake found.
 set -euo pipefail
 
-packages=(
-  build-essential cmake ninja-build ccache git     # tool chain
-  clang libclang-rt-14-dev                         # libFuzzer and the sanitizer runtimes
-  libgtest-dev libgmock-dev libbenchmark-dev       # tests and benchmarks
+run_packages=(
+  build-essential cmake ninja-build ccache         # tool chain
   libeigen3-dev nlohmann-json3-dev                 # libraries of common/ and formats/
-  libassimp-dev                                    # geometry files (sotool mesh-stats)
+  libcli11-dev                                     # sotool's command line
+  libassimp-dev                                    # geometry files and the actor's BVH motion
   libcoin-dev                                      # Open Inventor part files (.iv) through Coin3D; no Qt (SoQt is apart)
+  qt6-base-dev                                     # the somod modeler (Qt 6 Widgets; moc comes with it)
+  qt6-3d-dev libqt6opengl6-dev                     # its 3D view: Qt3D, whose CMake package needs Qt6OpenGL's
+  xvfb xauth libgl1-mesa-dri qt6-qpa-plugins       # somod without a display: Xvfb, Mesa's renderer
+)
+test_packages=(
+  clang libclang-rt-14-dev                         # the sanitizer build, libFuzzer and their runtimes
+  llvm lld                                         # the tools CMake takes beside clang (llvm-ar, ld.lld)
+  libgtest-dev libgmock-dev libbenchmark-dev       # tests and benchmarks
   libopenmesh-dev                                  # the peer of bench_starvertex
   liborocos-kdl-dev                                # the peer of bench_ik (KDL's LMA chain solver)
-  python3 python3-jsonschema                       # checks the JSON files against the schema
-  qt6-base-dev qt6-base-dev-tools                  # the somod modeler (Qt 6 Widgets)
-  xvfb xauth libgl1-mesa-dri qt6-qpa-plugins       # its tests drive the real widgets under Xvfb
-  qt6-3d-dev                                       # the modeler's 3D view (Qt3D, its libraries and renderer plugins)
+  python3 python3-jsonschema                       # the JSON files against the schema; the package check
+  desktop-file-utils shared-mime-info              # the .desktop file validated, the MIME types read by Qt
+  librsvg2-2 libcairo2                             # the icon's PNGs checked against its SVG
 )
+
+list=false
+if [ "${1:-}" = "--list" ]; then
+  list=true
+  shift
+fi
+case "${1:-test}" in
+  run) packages=("${run_packages[@]}") ;;
+  test) packages=("${run_packages[@]}" "${test_packages[@]}") ;;
+  *) echo "usage: $0 [--list] [run|test]" >&2; exit 2 ;;
+esac
+if $list; then
+  printf '%s\n' "${packages[@]}"
+  exit 0
+fi
 
 missing=()
 for package in "${packages[@]}"; do
