@@ -22,11 +22,15 @@ target_sources(somod_runtime PRIVATE
   src/actor/keyframe.cpp
   src/actor/skeleton.cpp
 )
-target_include_directories(somod_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(somod_runtime PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(somod_runtime PUBLIC somod::formats Eigen3::Eigen
-                      PRIVATE nlohmann_json::nlohmann_json somod::options)
+                      PRIVATE nlohmann_json::nlohmann_json $<BUILD_INTERFACE:somod_options>)
+somod_install_library(somod_runtime runtime somodTargets)
+somod_install_headers()
 
-add_subdirectory(sotool)
+if(SOMOD_BUILD_SOTOOL)
+  add_subdirectory(sotool)
+endif()
 
 # The test actor (issue 4; docs/actor.md): the body from a BVH and its joint mapping, the walk,
 # hand shapes, the resources folder, the articulated actor.
@@ -39,4 +43,3 @@ target_sources(somod_runtime PRIVATE
   src/actor/resources.cpp
   src/actor/walkcycle.cpp
 )
-target_compile_definitions(somod_runtime PRIVATE SOMOD_RESOURCE_DIR="${PROJECT_SOURCE_DIR}/resources")

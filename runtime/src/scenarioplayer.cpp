@@ -2,6 +2,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 
+#include "somod/common/resourcefolder.h"
 #include "somod/formats/fileio.h"
 #include "somod/runtime/actor/articulatedactor.h"
 #include "somod/runtime/kinematicactor.h"
@@ -43,7 +44,7 @@ ScenarioPlayer::ScenarioPlayer(Scenario scenario, SceneOptions options)
 void ScenarioPlayer::useActors(Actors kind, std::filesystem::path resources)
 {
     actors_ = kind;
-    resources_ = resources.empty() ? actor::defaultResourceFolder() : std::move(resources);
+    resources_ = resources.empty() ? resourceFolder() : std::move(resources);
 }
 
 bool ScenarioPlayer::load(DiagnosticSink& sink)

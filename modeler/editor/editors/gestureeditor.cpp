@@ -2,7 +2,6 @@
 
 #include <QCheckBox>
 #include <QComboBox>
-#include <QCoreApplication>
 #include <QDir>
 #include <QFormLayout>
 #include <QGroupBox>
@@ -12,6 +11,7 @@
 
 #include "editorwidgets.h"
 #include "matrixeditor.h"
+#include "somod/common/resourcefolder.h"
 
 namespace somod::editor {
 namespace {
@@ -23,21 +23,10 @@ const Gesture& gestureAt(const Document* document, int index)
     return document->object().gestures[static_cast<std::size_t>(index)];
 }
 
-// Where descriptions of action algorithms may be: $SOMOD_RESOURCES, the installed share
-// folder, and the source tree's resources/ above a build folder.
-QStringList actionFolders()
+// The descriptions of action algorithms: the actions/ of the runtime's resource folder.
+QString actionFolder()
 {
-    QStringList folders;
-    if (const QString resources = qEnvironmentVariable("SOMOD_RESOURCES"); !resources.isEmpty())
-        folders << resources + QStringLiteral("/actions");
-    const QString app = QCoreApplication::applicationDirPath();
-    folders << app + QStringLiteral("/../share/somod/actions");
-    QString up = app;
-    for (int level = 0; level < 4; ++level) {
-        up += QStringLiteral("/..");
-        folders << up + QStringLiteral("/resources/actions");
-    }
-    return folders;
+    return QString::fromStdString((resourceFolder() / "actions").string());
 }
 
 }  // namespace
@@ -53,17 +42,11 @@ QStringList GestureEditor::actionAlgorithms()
     static const QStringList algorithms = [] {
         QStringList names = {QStringLiteral("ActionDefault"), QStringLiteral("PartialSpine"), QStringLiteral("Reach"),
                              QStringLiteral("Sit"), QStringLiteral("Keyframe")};
-        for (const auto& folder : actionFolders()) {
-            const QDir dir(folder);
-            if (!dir.exists())
-                continue;
-            for (const auto& file : dir.entryInfoList(QDir::Files, QDir::Name)) {
-                const QString name = file.completeBaseName();
-                if (!name.isEmpty() && !name.startsWith(QLatin1String("README"), Qt::CaseInsensitive) &&
-                    !names.contains(name))
-                    names << name;
-            }
-            break;  // the first folder found is the one
+        for (const auto& file : QDir(actionFolder()).entryInfoList(QDir::Files, QDir::Name)) {
+            const QString name = file.completeBaseName();
+            if (!name.isEmpty() && !name.startsWith(QLatin1String("README"), Qt::CaseInsensitive) &&
+                !names.contains(name))
+                names << name;
         }
         return names;
     }();

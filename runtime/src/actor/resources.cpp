@@ -1,7 +1,6 @@
 #include "somod/runtime/actor/resources.h"
 
 #include <algorithm>
-#include <cstdlib>
 
 #include "../jsonfields.h"
 #include "somod/formats/fileio.h"
@@ -122,13 +121,6 @@ ActorResources discoverResources(const std::filesystem::path& folder, std::vecto
     scan(folder / "hands", resources.hands, diagnostics, readHandShape);
     scan(folder / "actions", resources.actions, diagnostics, readActionAlgorithm);
     return resources;
-}
-
-std::filesystem::path defaultResourceFolder()
-{
-    if (const char* configured = std::getenv("SOMOD_RESOURCES"); configured && *configured)
-        return configured;
-    return SOMOD_RESOURCE_DIR;
 }
 
 }  // namespace somod::runtime::actor

@@ -62,7 +62,7 @@ public:
 
     // Which actor plays the scenario's actors: the kinematic one (no skeleton, exact hands) or
     // the articulated test actor of issue 4, with its resources folder (hands/, actions/,
-    // actors/). Call before load().
+    // actors/; by default somod::resourceFolder()). Call before load().
     enum class Actors { Kinematic, Articulated };
     void useActors(Actors kind, std::filesystem::path resources = {});
 

@@ -41,7 +41,4 @@ struct ActorResources {
 // out with its diagnostics, as is a second file with a name already found.
 ActorResources discoverResources(const std::filesystem::path& folder, std::vector<Diagnostic>& diagnostics);
 
-// $SOMOD_RESOURCES when set, else the resources folder of the source tree somod was built from.
-std::filesystem::path defaultResourceFolder();
-
 }  // namespace somod::runtime::actor
