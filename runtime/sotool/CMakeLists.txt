@@ -1,15 +1,21 @@
 # sotool: the command line of SPEC.md section 7. It links no Qt.
 add_executable(sotool
   main.cpp
+  callerrors.cpp
   cli.cpp
   commandconvert.cpp
+  commandhelp.cpp
   commandinfo.cpp
   commandinteractions.cpp
   commandmeshstats.cpp
   commandplay.cpp
   commandvalidate.cpp
+  helpformat.cpp
 )
 target_link_libraries(sotool PRIVATE somod::runtime nlohmann_json::nlohmann_json somod::options)
+# The command line's parsing and help: CLI11, header only (Debian's libcli11-dev).
+find_package(CLI11 CONFIG REQUIRED)
+target_link_libraries(sotool PRIVATE CLI11::CLI11)
 # mesh-stats reads geometry with Assimp (Debian's libassimp-dev); only sotool links it.
 find_package(assimp REQUIRED)
 target_link_libraries(sotool PRIVATE assimp::assimp)

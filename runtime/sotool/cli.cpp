@@ -14,9 +14,13 @@ void print(std::ostream& out, const std::vector<Diagnostic>& diagnostics, bool w
             out << diagnostic.toString() << '\n';
 }
 
-int usageError(const std::string& message)
+int usageError(std::string_view command, const std::string& message)
 {
-    std::cerr << "sotool: " << message << "\n(sotool --help lists the commands)\n";
+    std::cerr << "sotool: " << message << '\n';
+    if (command.empty())
+        std::cerr << "(sotool --help lists the commands)\n";
+    else
+        std::cerr << "(sotool " << command << " --help lists its arguments and options)\n";
     return unusable;
 }
 

@@ -2,6 +2,8 @@
 #include <nlohmann/json.hpp>
 
 #include "cli.h"
+#include "cli11.h"
+#include "command.h"
 #include "somod/common/nametable.h"
 #include "somod/common/numbers.h"
 
@@ -139,32 +141,42 @@ void printText(std::ostream& out, const SmartObject& object, const std::string& 
         << (diagnostics.size() - errors == 1 ? " warning" : " warnings") << " (sotool validate lists them)\n";
 }
 
-}  // namespace
-
-int info(const Arguments& args)
-{
+struct InfoOptions {
+    std::string file;
     bool json = false;
-    std::vector<std::string> files;
-    for (const auto& arg : args) {
-        if (arg == "--json")
-            json = true;
-        else if (arg.starts_with("--"))
-            return usageError("info: unknown option '" + arg + "'");
-        else
-            files.push_back(arg);
-    }
-    if (files.size() != 1)
-        return usageError("info takes one file");
-    const auto object = load(files[0], std::cerr);
+};
+
+int info(const InfoOptions& options)
+{
+    const auto& file = options.file;
+    const auto object = load(file, std::cerr);
     if (!object)
         return failure;
-    const auto diagnostics = check(*object, files[0]);
-    if (json)
-        std::cout << toJson(*object, files[0], diagnostics).dump(2, ' ', false, nlohmann::json::error_handler_t::replace)
+    const auto diagnostics = check(*object, file);
+    if (options.json)
+        std::cout << toJson(*object, file, diagnostics).dump(2, ' ', false, nlohmann::json::error_handler_t::replace)
                   << '\n';
     else
-        printText(std::cout, *object, files[0], diagnostics);
+        printText(std::cout, *object, file, diagnostics);
     return success;
+}
+
+}  // namespace
+
+Command infoCommand(CLI::App& sotool)
+{
+    auto options = std::make_shared<InfoOptions>();
+    auto* command = sotool.add_subcommand("info", "the features of an object, counted and named");
+    command->add_option("FILE", options->file, "a smart object (.so or .json)")->required();
+    command->add_flag("--json", options->json,
+                      "print the same as one JSON object (counts, parts, actions, commands, positions, gestures, "
+                      "variables, behaviors, state_machines, validation)");
+    command->footer(
+        "Lists the parts, the actions, the commands with their number of lines, the positions with their number "
+        "of slots, the gestures, the variables with their initial values, the behaviors with their type, the state "
+        "machines, and how many errors and warnings the validator finds (sotool validate lists them).\n\n"
+        "Exit codes: 0 listed, 1 the file cannot be read, 2 an unusable call.");
+    return {command, [options] { return info(*options); }, "a file", "one file"};
 }
 
 }  // namespace somod::cli

@@ -12,6 +12,8 @@
 #include <unordered_map>
 
 #include "cli.h"
+#include "cli11.h"
+#include "command.h"
 #include "somod/common/mesh/meshstats.h"
 
 namespace somod::cli {
@@ -151,24 +153,14 @@ int fileError(const std::string& file, const std::string& message)
     return failure;
 }
 
-}  // namespace
-
-int meshStats(const Arguments& args)
-{
+struct MeshStatsOptions {
     std::string file;
     bool json = false;
-    for (const auto& arg : args) {
-        if (arg == "--json")
-            json = true;
-        else if (arg.starts_with("--"))
-            return usageError("mesh-stats: unknown option '" + arg + "'");
-        else if (!file.empty())
-            return usageError("mesh-stats takes one file");
-        else
-            file = arg;
-    }
-    if (file.empty())
-        return usageError("mesh-stats needs a file");
+};
+
+int meshStats(const MeshStatsOptions& options)
+{
+    const auto& file = options.file;
     std::error_code ignored;
     if (!std::filesystem::is_regular_file(file, ignored))
         return fileError(file, "no such file");
@@ -198,11 +190,31 @@ int meshStats(const Arguments& args)
                      "vertices at the same position are joined\n";
         return failure;
     }
-    if (json)
+    if (options.json)
         printJson(std::cout, file, loaded, *result.mesh);
     else
         printText(std::cout, file, loaded, *result.mesh);
     return success;
+}
+
+}  // namespace
+
+Command meshStatsCommand(CLI::App& sotool)
+{
+    auto options = std::make_shared<MeshStatsOptions>();
+    auto* command = sotool.add_subcommand(
+        "mesh-stats", "a mesh file read with Assimp: counts, mean degree, bytes per triangle of each structure");
+    command->add_option("FILE", options->file, "a geometry file Assimp reads (OBJ, glTF, PLY, STL, OFF, ...)")
+        ->required();
+    command->add_flag("--json", options->json, "print the same as one JSON object");
+    command->footer(
+        "Vertices that share a position are joined, the star-vertex mesh of thesis chapter 3 is built, and the "
+        "counts (vertices, faces, triangles, edges, boundary loops), the mean and largest degree, and the bytes "
+        "and bytes per triangle of every structure of table 3.2 are printed next to the shared-vertex baselines "
+        "(docs/mesh.md).\n\n"
+        "Exit codes: 0 measured, 1 the file cannot be read or its mesh is not an oriented manifold (the faces at "
+        "fault are named), 2 an unusable call.");
+    return {command, [options] { return meshStats(*options); }, "a file", "one file"};
 }
 
 }  // namespace somod::cli

@@ -1,57 +1,36 @@
+#include <charconv>
 #include <fstream>
 #include <iostream>
 
+#include "callerrors.h"
 #include "cli.h"
+#include "cli11.h"
+#include "command.h"
 #include "somod/runtime/scenario.h"
 
 namespace somod::cli {
+namespace {
 
-// Plays a scenario (SPEC.md section 7) and prints its final state.
-int play(const Arguments& args)
-{
+struct PlayOptions {
     std::string file;
     std::string tracePath;
     std::optional<std::int64_t> frames;
     bool trust = false;
-    auto actors = runtime::ScenarioPlayer::Actors::Articulated;
-    for (std::size_t i = 0; i < args.size(); ++i) {
-        const auto& arg = args[i];
-        const auto value = [&]() -> std::optional<std::string> {
-            if (i + 1 == args.size())
-                return std::nullopt;
-            return args[++i];
-        };
-        if (arg == "--trace") {
-            const auto path = value();
-            if (!path)
-                return usageError("play: --trace needs a file");
-            tracePath = *path;
-        } else if (arg == "--frames") {
-            const auto count = value();
-            char* end = nullptr;
-            const long long n = count ? std::strtoll(count->c_str(), &end, 10) : 0;
-            if (!count || *end != '\0' || n <= 0)
-                return usageError("play: --frames needs a positive whole number");
-            frames = n;
-        } else if (arg == "--actor") {
-            const auto kind = value();
-            if (!kind || (*kind != "kinematic" && *kind != "articulated"))
-                return usageError("play: --actor takes 'kinematic' or 'articulated'");
-            actors = *kind == "articulated" ? runtime::ScenarioPlayer::Actors::Articulated
-                                            : runtime::ScenarioPlayer::Actors::Kinematic;
-        } else if (arg == "--trust") {
-            trust = true;
-        } else if (arg.starts_with("--")) {
-            return usageError("play: unknown option '" + arg + "'");
-        } else if (file.empty()) {
-            file = arg;
-        } else {
-            return usageError("play takes one scenario file");
-        }
-    }
-    if (file.empty())
-        return usageError("play needs a scenario file");
+    runtime::ScenarioPlayer::Actors actors = runtime::ScenarioPlayer::Actors::Articulated;
+};
 
+bool isPositiveWholeNumber(const std::string& text)
+{
+    std::int64_t n = 0;
+    const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), n);
+    return error == std::errc() && end == text.data() + text.size() && n > 0;
+}
+
+// Plays a scenario (SPEC.md section 7) and prints its final state.
+int play(const PlayOptions& options)
+{
+    const auto& file = options.file;
+    const auto& tracePath = options.tracePath;
     DiagnosticSink sink(file);
     auto scenario = runtime::readScenario(file, sink);
     if (!scenario) {
@@ -70,20 +49,64 @@ int play(const Arguments& args)
         }
         trace = std::make_unique<runtime::JsonLinesTrace>(traceFile);
     }
-    runtime::SceneOptions options;
-    options.trace = trace.get();
-    options.trustPython = trust;
-    runtime::ScenarioPlayer player(std::move(*scenario), options);
-    player.useActors(actors);
+    runtime::SceneOptions sceneOptions;
+    sceneOptions.trace = trace.get();
+    sceneOptions.trustPython = options.trust;
+    runtime::ScenarioPlayer player(std::move(*scenario), sceneOptions);
+    player.useActors(options.actors);
     const bool loaded = player.load(sink);
     print(std::cerr, sink.take());
     if (!loaded)
         return failure;
-    player.play(frames);
+    player.play(options.frames);
     for (const auto& note : player.scene().notes())
         std::cerr << "sotool: " << note << '\n';
     std::cout << player.finalState() << '\n';
     return success;
+}
+
+}  // namespace
+
+Command playCommand(CLI::App& sotool)
+{
+    using Actors = runtime::ScenarioPlayer::Actors;
+    auto options = std::make_shared<PlayOptions>();
+    auto* command = sotool.add_subcommand("play", "play a scenario and print its final state as JSON");
+    command->add_option("SCENARIO.json", options->file,
+                        "the objects, actors and requests to play; the file names in it are relative to it")
+        ->required();
+    command
+        ->add_option("--trace", options->tracePath,
+                     "write a JSON line per executed instruction and event to FILE.jsonl")
+        ->type_name("FILE.jsonl")
+        ->check(expects("needs a file", [](const std::string& path) { return !path.empty(); }));
+    command
+        ->add_option_function<std::int64_t>(
+            "--frames", [options](std::int64_t frames) { options->frames = frames; },
+            "stop after N frames at most, even with requests still running")
+        ->type_name("N")
+        ->check(expects("needs a positive whole number", isPositiveWholeNumber));
+    command
+        ->add_option_function<std::string>(
+            "--actor",
+            [options](const std::string& kind) {
+                options->actors = kind == "kinematic" ? Actors::Kinematic : Actors::Articulated;
+            },
+            "who performs the requests: the articulated test actor, a skeleton that walks and reaches with its "
+            "joints (the default), or the kinematic actor, which follows the same paths without a body")
+        ->type_name("kinematic|articulated")
+        ->check(expects("takes 'kinematic' or 'articulated'",
+                        [](const std::string& kind) { return kind == "kinematic" || kind == "articulated"; }));
+    command->add_flag("--trust", options->trust,
+                      "let the scenario's PythonFunc instructions run (there is no Python interpreter yet, so each "
+                      "is reported instead)");
+    command->footer(
+        "It plays until every request has ended and only object control is left, or until the frames run out "
+        "(the scenario's \"frames\", or --frames). The scenario format, the final state and the trace are "
+        "described in docs/runtime.md.\n\n"
+        "Exit codes: 0 played, 1 the scenario or an object in it is wrong (each mistake located), 2 an unusable "
+        "call.");
+    return {command, [options] { return play(*options); }, "a scenario file", "one scenario file"};
 }
 
 }  // namespace somod::cli

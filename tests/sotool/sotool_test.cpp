@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include "runsotool.h"
+#include "somod/common/version.h"
 
 namespace somod {
 namespace {
@@ -24,7 +25,18 @@ protected:
     Outcome run(const std::string& arguments) const { return test::runSotool(folder, arguments); }
 
     void write(const std::string& name, const std::string& text) const { std::ofstream(folder / name) << text; }
+
+    // bob walks two metres to the door and through it: over a hundred frames.
+    void writeDoorScenario() const
+    {
+        write("door.json", "{\"objects\": [{\"name\": \"door\", \"file\": \"autodoor.so\"}],\n"
+                           " \"actors\": [{\"name\": \"bob\", \"position\": [-2000, 0, 300]}],\n"
+                           " \"requests\": [{\"frame\": 0, \"actor\": \"bob\", \"object\": \"door\", "
+                           "\"interaction\": \"enter\"}]}\n");
+    }
 };
+
+const std::vector<std::string> commands = {"validate", "convert", "info", "interactions", "play", "mesh-stats"};
 
 TEST_F(Sotool, ValidateAcceptsTheTemplatesWithTheirWarnings)
 {
@@ -66,9 +78,101 @@ TEST_F(Sotool, UnusableCallsExitWithTwo)
         const auto result = run(arguments);
         EXPECT_EQ(result.exit, 2) << arguments;
         EXPECT_EQ(result.err.substr(0, 8), "sotool: ") << arguments;
+        EXPECT_NE(result.err.find(" --help lists "), std::string::npos) << arguments << "\n" << result.err;
         EXPECT_EQ(result.out, "") << arguments;
     }
     EXPECT_EQ(run("--help").exit, 0);
+}
+
+TEST_F(Sotool, PlayHelpListsItsOptions)
+{
+    const auto result = run("play --help");
+    EXPECT_EQ(result.exit, 0);
+    EXPECT_EQ(result.err, "");
+    EXPECT_EQ(result.out.substr(0, 26), "sotool play SCENARIO.json ");
+    for (const auto* option : {"\n  --trace FILE.jsonl ", "\n  --frames N ", "\n  --actor kinematic|articulated\n",
+                               "\n  --trust ", "\n  -h, --help "})
+        EXPECT_NE(result.out.find(option), std::string::npos) << option << "\n" << result.out;
+    EXPECT_EQ(run("play -h").out, result.out);
+}
+
+TEST_F(Sotool, EveryCommandHasAHelp)
+{
+    for (const auto& command : commands) {
+        const auto result = run(command + " --help");
+        EXPECT_EQ(result.exit, 0) << command;
+        EXPECT_EQ(result.err, "") << command;
+        // How it is called, what it does, its arguments, its options, and its exit codes.
+        EXPECT_EQ(result.out.substr(0, 8 + command.size()), "sotool " + command + " ") << result.out;
+        for (const auto* part : {"\nArguments:\n", "\nOptions:\n", "\nExit codes: "})
+            EXPECT_NE(result.out.find(part), std::string::npos) << command << " lacks " << part << "\n" << result.out;
+        EXPECT_EQ(run(command + " -h").out, result.out) << command;
+        EXPECT_EQ(run("help " + command).out, result.out) << command;
+        // sotool --help lists it as its own help begins.
+        const auto usage = result.out.substr(0, result.out.find('\n') + 1);
+        EXPECT_NE(run("--help").out.find("\n  " + usage), std::string::npos) << command;
+    }
+    EXPECT_EQ(run("help").out, run("--help").out);
+    EXPECT_EQ(run("help frobnicate").exit, 2);
+}
+
+TEST_F(Sotool, TraceAfterAnEqualsSignWritesTheTrace)
+{
+    writeDoorScenario();
+    const auto result = run("play --trace=trace.jsonl --actor=kinematic door.json");
+    ASSERT_EQ(result.exit, 0) << result.err;
+    const auto trace = test::readText(folder / "trace.jsonl");
+    ASSERT_FALSE(trace.empty());
+    EXPECT_EQ(nlohmann::json::parse(trace.substr(0, trace.find('\n')))["event"], "request_start");
+}
+
+TEST_F(Sotool, FramesIsHonouredWithOrWithoutAnEqualsSign)
+{
+    writeDoorScenario();
+    for (const auto* arguments : {"play --frames=5 door.json", "play door.json --frames 5"}) {
+        const auto result = run(arguments);
+        ASSERT_EQ(result.exit, 0) << arguments << "\n" << result.err;
+        const auto state = nlohmann::json::parse(result.out);
+        EXPECT_EQ(state["frame"], 5) << arguments;
+        EXPECT_EQ(state["requests"][0]["status"], "running") << arguments;
+    }
+}
+
+TEST_F(Sotool, FramesZeroIsRefusedWithAMessage)
+{
+    writeDoorScenario();
+    for (const auto* arguments :
+         {"play --frames=0 door.json", "play --frames 0 door.json", "play --frames=x door.json"}) {
+        const auto result = run(arguments);
+        EXPECT_EQ(result.exit, 2) << arguments;
+        EXPECT_EQ(result.out, "") << arguments;
+        EXPECT_EQ(result.err, "sotool: play: --frames needs a positive whole number\n"
+                              "(sotool play --help lists its arguments and options)\n")
+            << arguments;
+    }
+}
+
+TEST_F(Sotool, AnUnknownOptionIsNamedWithTheCommandsHelp)
+{
+    for (const auto& command : commands) {
+        const auto result = run(command + " desk.so --bogus");
+        EXPECT_EQ(result.exit, 2) << command;
+        EXPECT_EQ(result.out, "") << command;
+        EXPECT_EQ(result.err, "sotool: " + command + ": unknown option '--bogus'\n(sotool " + command +
+                                  " --help lists its arguments and options)\n");
+    }
+    const auto result = run("--bogus");
+    EXPECT_EQ(result.exit, 2);
+    EXPECT_EQ(result.err, "sotool: unknown option '--bogus'\n(sotool --help lists the commands)\n");
+}
+
+TEST_F(Sotool, VersionIsTheProjectsAndHelpOffersIt)
+{
+    const auto result = run("--version");
+    EXPECT_EQ(result.exit, 0);
+    EXPECT_EQ(result.out, "sotool " + std::string(somod::version) + "\n");
+    EXPECT_EQ(result.err, "");
+    EXPECT_NE(run("--help").out.find("\n  sotool --version\n"), std::string::npos);
 }
 
 TEST_F(Sotool, ConvertGoesToJsonAndBackWithoutLoss)
@@ -116,6 +220,7 @@ TEST_F(Sotool, InteractionsFollowTheState)
     const auto opened = run("interactions desk.so --set open_1=1 --set lampmoved=true");
     EXPECT_EQ(opened.exit, 0);
     EXPECT_EQ(opened.out, "move_lamp_back\nopen_book\nclose_1\nopen_2\nopen_3\n");
+    EXPECT_EQ(run("interactions desk.so --set=open_1=1 --set=lampmoved=true").out, opened.out);
     EXPECT_EQ(run("interactions autodoor.so").out, "enter\n");
     const auto all = run("interactions desk.so --all --set open_1=1");
     EXPECT_NE(all.out.find("open_1\tunavailable (CheckVar open_1 false fails: open_1 is 1, false is 0)\n"),

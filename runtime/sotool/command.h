@@ -1,0 +1,32 @@
+#pragma once
+
+#include <functional>
+#include <string>
+
+namespace CLI {
+class App;
+}
+
+namespace somod::cli {
+
+// One sotool command. Its file declares the subcommand on the app (what it does, its arguments
+// and options, bound to a struct of its own) and returns what runs it once the call is parsed.
+struct Command {
+    CLI::App* app = nullptr;
+    std::function<int()> run;  // the exit code
+    // Its arguments in the messages about a call with too few or too many of them:
+    // "play needs a scenario file", "play takes one scenario file" (empty when there is no most).
+    std::string needs;
+    std::string takes;
+};
+
+// The commands, one file each (commandNAME.cpp), in the order `sotool --help` lists them.
+Command validateCommand(CLI::App& sotool);
+Command convertCommand(CLI::App& sotool);
+Command infoCommand(CLI::App& sotool);
+Command interactionsCommand(CLI::App& sotool);
+Command playCommand(CLI::App& sotool);
+Command meshStatsCommand(CLI::App& sotool);
+Command helpCommand(CLI::App& sotool);
+
+}  // namespace somod::cli
