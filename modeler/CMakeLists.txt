@@ -58,5 +58,22 @@ endif()
 add_executable(somod app/main.cpp)
 set_target_properties(somod PROPERTIES AUTOMOC ON)
 target_link_libraries(somod PRIVATE somod_editor somod::options)
+
+# somod as a desktop application (docs/modeler.md): its icon, drawn in resources/icons/somod.svg
+# and rendered to PNGs by resources/icons/make_icons.py, compiled in as :/icons for the window and
+# the About box (Qt reads no SVG without its SVG plugin); installed with the .desktop file and the
+# MIME types of smart object files (resources/mime/somod.xml).
+set(SOMOD_ICONS_DIR ${PROJECT_SOURCE_DIR}/resources/icons)
+include(GNUInstallDirs)
+set(somod_icon_files)
+foreach(size 16 32 48 64 128 256)
+  list(APPEND somod_icon_files ${SOMOD_ICONS_DIR}/somod-${size}.png)
+  install(FILES ${SOMOD_ICONS_DIR}/somod-${size}.png RENAME somod.png
+          DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/${size}x${size}/apps)
+endforeach()
+install(FILES ${SOMOD_ICONS_DIR}/somod.svg DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/scalable/apps)
+qt_add_resources(somod_editor somod_icons PREFIX /icons BASE ${SOMOD_ICONS_DIR} FILES ${somod_icon_files})
+
 install(TARGETS somod)
-install(FILES somod.desktop DESTINATION share/applications)
+install(FILES somod.desktop DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)
+install(FILES ${PROJECT_SOURCE_DIR}/resources/mime/somod.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/mime/packages)

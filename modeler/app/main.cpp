@@ -5,13 +5,16 @@
 
 #include "mainwindow.h"
 #include "objectview.h"
+#include "somod/common/version.h"
 
 int main(int argc, char** argv)
 {
     QApplication app(argc, argv);
     QApplication::setOrganizationName("somod");
     QApplication::setApplicationName("somod");
-    QApplication::setApplicationVersion("0.1.0");
+    QApplication::setApplicationVersion(QString::fromUtf8(somod::version));  // the project() call's
+    QApplication::setWindowIcon(somod::editor::applicationIcon());
+    QApplication::setDesktopFileName("somod");  // modeler/somod.desktop: its icon and name on Wayland
 
     QCommandLineParser parser;
     parser.setApplicationDescription(QApplication::translate("main", "Models smart objects."));

@@ -3,6 +3,7 @@
 #include <QAction>
 #include <QApplication>
 #include <QCloseEvent>
+#include <QDir>
 #include <QDockWidget>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -31,6 +32,7 @@
 #include "recovery.h"
 #include "somod/common/names.h"
 #include "somod/common/references.h"
+#include "somod/common/version.h"
 #include "somod/formats/registry.h"
 
 namespace somod::editor {
@@ -61,11 +63,30 @@ QString fileFilter()
 
 }  // namespace
 
+QIcon applicationIcon()
+{
+    QIcon icon;
+    for (const auto& file : QDir(":/icons").entryInfoList({"somod-*.png"}))
+        icon.addFile(file.filePath());  // each at its own size
+    return icon;
+}
+
+QString aboutText()
+{
+    return QObject::tr("<h3>somod %1</h3>"
+                       "<p>The smart object modeler: doors, desks, lifts and machines that carry everything a "
+                       "virtual human needs to use them, their parts and movements, where to stand, where to put "
+                       "the hand, and their interaction plans.</p>"
+                       "<p>After M. Kallmann, <i>Object Interaction in Real-Time Virtual Environments</i>, "
+                       "EPFL 2001.</p>")
+        .arg(QString::fromUtf8(somod::version));
+}
+
 MainWindow::MainWindow(const QString& recoveryFolder, QWidget* parent)
     : QMainWindow(parent), recovery_(std::make_unique<Recovery>(recoveryFolder))
 {
     setObjectName("MainWindow");
-    setWindowIcon(QIcon::fromTheme("applications-graphics"));
+    setWindowIcon(applicationIcon());
     document_ = std::make_unique<Document>();
 
     kinds_ = new QListWidget;
@@ -146,12 +167,15 @@ void MainWindow::createActions()
     deleteFeature_ = make(tr("Delete"), QKeySequence::Delete, "list-remove", &MainWindow::deleteCurrent);
     moveUp_ = make(tr("Up"), QKeySequence(Qt::ALT | Qt::Key_Up), "go-up", [this] { moveCurrent(-1); });
     moveDown_ = make(tr("Down"), QKeySequence(Qt::ALT | Qt::Key_Down), "go-down", [this] { moveCurrent(1); });
+    // QMessageBox::about, with our icon whatever the application's is.
     aboutAction_ = make(tr("&About somod"), QKeySequence(), "help-about", [this] {
-        QMessageBox::about(this, tr("About somod"),
-                           tr("<h3>somod %1</h3><p>Models smart objects: objects that carry everything a virtual "
-                              "human needs to use them, after M. Kallmann, <i>Object Interaction in Real-Time Virtual "
-                              "Environments</i>, EPFL 2001.</p>")
-                               .arg(QApplication::applicationVersion()));
+        QMessageBox box(this);
+        box.setObjectName("aboutBox");
+        box.setWindowTitle(tr("About somod"));
+        box.setTextFormat(Qt::RichText);
+        box.setText(aboutText());
+        box.setIconPixmap(applicationIcon().pixmap(64));
+        box.exec();
     });
     // The list shortcuts act where the lists are, not while typing in an editor.
     for (auto* action : {addFeature_, duplicateFeature_, deleteFeature_, moveUp_, moveDown_, renameFeature_})

@@ -8,6 +8,7 @@
 #include "document.h"
 
 class QAction;
+class QIcon;
 class QListView;
 class QListWidget;
 class QStackedWidget;
@@ -25,6 +26,12 @@ class DiagnosticsPanel;
 class FeatureEditor;
 class FeatureListModel;
 class Recovery;
+
+// somod's icon, every size of resources/icons/somod-SIZE.png (compiled in as :/icons): the
+// window's, the About box's, and the application's (modeler/app/main.cpp).
+QIcon applicationIcon();
+// What the About box says: the version (somod::version), what somod is, after whom.
+QString aboutText();
 
 // somod's main window (thesis figure 4.3): features organised by type, a list per type with
 // add, duplicate, rename, delete and reorder, the editor of the selected feature, and docks
@@ -64,6 +71,7 @@ public:
     QAction* deleteAction() const { return deleteFeature_; }
     QAction* moveUpAction() const { return moveUp_; }
     QAction* moveDownAction() const { return moveDown_; }
+    QAction* aboutAction() const { return aboutAction_; }
 
 public slots:
     void newDocument();
