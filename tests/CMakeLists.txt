@@ -37,15 +37,14 @@ somod_test(formats_tests unit
   formats/jsonformat_test.cpp
   LIBS somod::formats)
 
-# The runtime's scenario suite (tests/scenarios) and `sotool play` run as a user runs it.
+# The runtime's scenario suite (tests/scenarios).
 somod_test(runtime_tests unit
   runtime/scenario_test.cpp
-  runtime/play_test.cpp
   LIBS somod::runtime nlohmann_json::nlohmann_json)
-target_compile_definitions(runtime_tests PRIVATE SOTOOL_PATH="$<TARGET_FILE:sotool>")
-add_dependencies(runtime_tests sotool)
 
-add_subdirectory(sotool)
+if(SOMOD_BUILD_SOTOOL)
+  add_subdirectory(sotool)
+endif()
 if(SOMOD_BUILD_GUI)
   add_subdirectory(gui)
 endif()
@@ -78,10 +77,6 @@ somod_test(mesh_tests unit
   mesh/table31_test.cpp
   mesh/travel_test.cpp
   LIBS somod::common)
-# sotool mesh-stats on files the test writes; apart, so that the library's tests need no runtime.
-somod_test(mesh_command_tests unit mesh/meshstats_command_test.cpp LIBS somod::formats nlohmann_json::nlohmann_json)
-target_compile_definitions(mesh_command_tests PRIVATE SOTOOL_PATH="$<TARGET_FILE:sotool>")
-add_dependencies(mesh_command_tests sotool)
 
 # The test actor (issue 4): BVH reader, joint mapping and skeleton, resources, walking, the articulated actor.
 somod_test(actor_tests unit
@@ -122,3 +117,6 @@ somod_test(actor_ik_tests unit
   actor/ik_solver_test.cpp
   actor/pushaction_test.cpp
   LIBS somod::runtime somod::formats)
+
+# The installed package: a program of another project builds against it and runs (issue 12).
+add_subdirectory(install)

@@ -2,16 +2,20 @@
 find_package(Qt6 6.4 REQUIRED COMPONENTS Test Widgets)
 find_program(SOMOD_XVFB_RUN xvfb-run)
 
+# What every GUI test file builds with: the modeler, QTest, and where things are (guitest.h).
+add_library(somod_gui_test_support INTERFACE)
+target_include_directories(somod_gui_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(somod_gui_test_support INTERFACE somod_editor Qt6::Test somod::options)
+target_compile_definitions(somod_gui_test_support INTERFACE
+  SOMOD_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  SOMOD_SCREENSHOTS="${CMAKE_BINARY_DIR}/screenshots"
+  SOMOD_CRASHER="$<TARGET_FILE:gui_crasher>")
+
 # somod_gui_test(NAME SOURCES...): one QTest program, run under xvfb-run.
 function(somod_gui_test name)
   add_executable(${name} ${ARGN})
   set_target_properties(${name} PROPERTIES AUTOMOC ON)
-  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(${name} PRIVATE somod_editor Qt6::Test somod::options)
-  target_compile_definitions(${name} PRIVATE
-    SOMOD_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    SOMOD_SCREENSHOTS="${CMAKE_BINARY_DIR}/screenshots"
-    SOMOD_CRASHER="$<TARGET_FILE:gui_crasher>")
+  target_link_libraries(${name} PRIVATE somod_gui_test_support)
   if(SOMOD_XVFB_RUN)
     add_test(NAME gui.${name} COMMAND ${SOMOD_XVFB_RUN} -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:${name}>)
     set(platform "QT_QPA_PLATFORM=xcb")
@@ -36,6 +40,30 @@ find_package(Qt6 6.4 REQUIRED COMPONENTS 3DCore 3DRender 3DExtras)
 somod_gui_test(view_test view_test.cpp)
 # It checks the view against the runtime: a child part drawn where a simulation puts it.
 target_link_libraries(view_test PRIVATE somod::runtime)
-somod_gui_test(buildautodoor_test buildautodoor_test.cpp designer.cpp)
-somod_gui_test(undoredo_test undoredo_test.cpp designer.cpp)
-somod_gui_test(screenshots_test screenshots_test.cpp designer.cpp)
+# The designer the next three drive the modeler with (designer.h), compiled once for them.
+add_library(somod_gui_designer STATIC designer.cpp)
+set_target_properties(somod_gui_designer PROPERTIES AUTOMOC ON)
+target_link_libraries(somod_gui_designer PUBLIC somod_gui_test_support)
+foreach(test buildautodoor_test undoredo_test screenshots_test)
+  somod_gui_test(${test} ${test}.cpp)
+  target_link_libraries(${test} PRIVATE somod_gui_designer)
+endforeach()
+
+# somod as a desktop application (docs/modeler.md): the MIME types in a database made by
+# update-mime-database, the icon, the About box.
+somod_gui_test(desktop_test desktop_test.cpp)
+# The .desktop file is valid (Debian's desktop-file-utils); a warning fails it too.
+find_program(SOMOD_DESKTOP_FILE_VALIDATE desktop-file-validate)
+if(SOMOD_DESKTOP_FILE_VALIDATE)
+  add_test(NAME Desktop.TheDesktopFileIsValid
+           COMMAND ${SOMOD_DESKTOP_FILE_VALIDATE} ${PROJECT_SOURCE_DIR}/modeler/somod.desktop)
+  set_tests_properties(Desktop.TheDesktopFileIsValid PROPERTIES LABELS unit FAIL_REGULAR_EXPRESSION "error:|warning:")
+endif()
+# The committed PNGs are what resources/icons/make_icons.py renders from the SVGs; skipped (77)
+# where librsvg and cairo are not there to render them.
+find_program(SOMOD_ICONS_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(SOMOD_ICONS_PYTHON)
+  add_test(NAME Desktop.TheIconsAreRenderedFromTheSvg
+           COMMAND ${SOMOD_ICONS_PYTHON} ${PROJECT_SOURCE_DIR}/resources/icons/make_icons.py --check)
+  set_tests_properties(Desktop.TheIconsAreRenderedFromTheSvg PROPERTIES LABELS unit SKIP_RETURN_CODE 77)
+endif()

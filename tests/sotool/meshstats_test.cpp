@@ -5,6 +5,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "../geometry/geometryfiles.h"
 #include "runsotool.h"
 
 namespace somod {
@@ -18,36 +19,13 @@ protected:
     void write(const std::string& name, const std::string& text) const { std::ofstream(folder / name) << text; }
 };
 
-// A unit cube of six quads; with a normal per face, so the file has 24 vertices at 8 positions.
-constexpr const char* cubeObj = R"(v 0 0 0
-v 1 0 0
-v 0 1 0
-v 1 1 0
-v 0 0 1
-v 1 0 1
-v 0 1 1
-v 1 1 1
-vn 0 0 -1
-vn 0 0 1
-vn 0 -1 0
-vn 0 1 0
-vn -1 0 0
-vn 1 0 0
-f 1//1 3//1 4//1 2//1
-f 5//2 6//2 8//2 7//2
-f 1//3 2//3 6//3 5//3
-f 3//4 7//4 8//4 4//4
-f 1//5 5//5 7//5 3//5
-f 2//6 4//6 8//6 6//6
-)";
-
 TEST_F(MeshStatsCommand, PrintsCountsDegreeAndTheCostOfEveryStructureForAnObj)
 {
-    write("cube.obj", cubeObj);
-    const auto result = run("cube.obj");
+    write("box.obj", test::boxObj);  // six quads with a normal each: 24 vertices at 8 positions
+    const auto result = run("box.obj");
     EXPECT_EQ(result.exit, 0) << result.out << result.err;
     EXPECT_EQ(result.err, "");
-    EXPECT_NE(result.out.find("cube.obj: 1 mesh, 8 vertices (24 in the file, joined where they share a position), 6 "
+    EXPECT_NE(result.out.find("box.obj: 1 mesh, 8 vertices (24 in the file, joined where they share a position), 6 "
                               "faces (12 triangles), 12 edges, 0 boundary loops\n"),
               std::string::npos)
         << result.out;

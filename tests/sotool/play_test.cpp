@@ -139,7 +139,7 @@ TEST_F(Play, UnusableCallsExitWithTwo)
         const auto result = run(arguments);
         EXPECT_EQ(result.exit, 2) << arguments;
         EXPECT_EQ(result.out, "") << arguments;
-        EXPECT_EQ(result.err, "sotool: " + message + "\n(sotool --help lists the commands)\n") << arguments;
+        EXPECT_EQ(result.err, "sotool: " + message + "\n(sotool play --help lists its arguments and options)\n") << arguments;
     }
     EXPECT_EQ(run("play --actor kinematic door.json").exit, 0);
     EXPECT_EQ(run("play --actor articulated door.json").exit, 0);
