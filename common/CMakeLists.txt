@@ -28,7 +28,8 @@ add_library(somod::common ALIAS somod_common)
 configure_file(version/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/include/somod/common/version.h @ONLY)
 target_include_directories(somod_common PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                                $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>)
-target_link_libraries(somod_common PUBLIC Eigen3::Eigen PRIVATE $<BUILD_INTERFACE:somod_options>)
+target_link_libraries(somod_common PUBLIC Eigen3::Eigen
+                      PRIVATE $<BUILD_INTERFACE:somod_options> $<BUILD_INTERFACE:somod_coverage>)
 
 # Where the data is: share/somod relative to bin/, and the configured prefix's (resourcefolder.h).
 file(RELATIVE_PATH data_from_bin ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_DATADIR}/somod)

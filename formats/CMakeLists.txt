@@ -21,7 +21,7 @@ add_library(somod_formats
 add_library(somod::formats ALIAS somod_formats)
 target_include_directories(somod_formats PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(somod_formats PUBLIC somod::common
-                      PRIVATE nlohmann_json::nlohmann_json $<BUILD_INTERFACE:somod_options>)
+                      PRIVATE nlohmann_json::nlohmann_json $<BUILD_INTERFACE:somod_options> $<BUILD_INTERFACE:somod_coverage>)
 
 # Geometry of parts (issue 6): Assimp for the common formats, Coin3D for Open Inventor. A library
 # of its own, so that what links somod::formats alone (a simulator) needs no Coin. No Qt.
@@ -37,7 +37,7 @@ add_library(somod_geometry
 add_library(somod::geometry ALIAS somod_geometry)
 target_include_directories(somod_geometry PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(somod_geometry PUBLIC somod::formats
-                      PRIVATE assimp::assimp Coin::Coin $<BUILD_INTERFACE:somod_options>)
+                      PRIVATE assimp::assimp Coin::Coin $<BUILD_INTERFACE:somod_options> $<BUILD_INTERFACE:somod_coverage>)
 
 # BVH motion capture (the test actor's walk, issue 4) through Assimp's BVH importer, checked
 # first by our own reader for positioned diagnostics.

@@ -24,7 +24,7 @@ target_sources(somod_runtime PRIVATE
 )
 target_include_directories(somod_runtime PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(somod_runtime PUBLIC somod::formats Eigen3::Eigen
-                      PRIVATE nlohmann_json::nlohmann_json $<BUILD_INTERFACE:somod_options>)
+                      PRIVATE nlohmann_json::nlohmann_json $<BUILD_INTERFACE:somod_options> $<BUILD_INTERFACE:somod_coverage>)
 somod_install_library(somod_runtime runtime somodTargets)
 somod_install_headers()
 

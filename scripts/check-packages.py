@@ -71,18 +71,18 @@ def candidates(path):
 
 
 class Uses:
-    """What a build took from the system: file -> why (the first reason found is kept)."""
+    """What a build took from the system: file -> why (the first reason found is kept). Files
+    of the project's own trees (`ours`: the source and build folders) are not the system's."""
 
-    def __init__(self):
+    def __init__(self, ours):
+        self.ours = tuple(ours)
         self.product = {}  # needed to build the programs and libraries
         self.tests = {}    # needed only by tests/ and examples/
 
     def add(self, path, why, product):
-        if not path.startswith("/") or path.startswith(self.skipped):
+        if not path.startswith("/") or path.startswith(self.ours):
             return
         (self.product if product else self.tests).setdefault(path, why)
-
-    skipped = ()
 
 
 def read_cache(build, uses):
@@ -149,9 +149,7 @@ def main():
     sets = {name: [package for package in packages_of(name) if package not in args.without]
             for name in {args.set, product_set}}
     allowed = {name: closure(packages) for name, packages in sets.items()}
-    uses = Uses()
-    source = str(SCRIPTS.parent) + "/"
-    Uses.skipped = (source, *(str(build.resolve()) + "/" for build in args.builds), "/tmp/", "/proc/")
+    uses = Uses([str(SCRIPTS.parent) + "/", *(str(build.resolve()) + "/" for build in args.builds)])
     for build in args.builds:
         read_cache(build, uses)
         read_ninja(build, uses)

@@ -28,7 +28,8 @@ scripts/install-deps.sh test
 step "build (warnings are errors) and test"
 cmake --preset ci >/dev/null
 cmake --build --preset ci
-ctest --preset ci -j "$(nproc)"
+# Twice as many tests as cores: the GUI tests wait on Xvfb and their timers part of the time.
+ctest --preset ci -j "$(($(nproc) * 2))"
 
 step "benchmarks, quick (they must run; no timing is asserted)"
 # bench_view draws with Qt3D: without a display, every benchmark runs under Xvfb.
