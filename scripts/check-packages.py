@@ -24,6 +24,7 @@ from pathlib import Path
 
 SCRIPTS = Path(__file__).resolve().parent
 LIBRARY_SUFFIX = re.compile(r"\.(so(\.[0-9]+)*|a)$")
+LINKER_FOLDERS = ("/usr/lib/x86_64-linux-gnu", "/usr/lib", "/lib/x86_64-linux-gnu", "/lib")
 
 
 def packages_of(package_set):
@@ -57,17 +58,31 @@ def owners(paths):
     return found
 
 
+def aliases(path):
+    """A path and its other name on a merged /usr (/lib is /usr/lib)."""
+    if path.startswith("/usr/"):
+        return [path, path[len("/usr"):]]
+    if path.startswith(("/lib", "/bin", "/sbin")):
+        return [path, "/usr" + path]
+    return [path]
+
+
 def candidates(path):
-    """The names dpkg may know a file by: as found, and resolved (alternatives, merged /usr)."""
-    names = [path]
+    """The names dpkg may know a file by, in the order to ask: as found, then resolved. The
+    resolved name counts only when no package owns the file as found (a link made by
+    update-alternatives): libz.so -> libz.so.1 is zlib1g-dev's link to zlib1g's library, and
+    linking with -lz needs zlib1g-dev."""
+    found = aliases(path)
     resolved = os.path.realpath(path)
-    for name in (path, resolved):
-        names.append(name)
-        if name.startswith("/usr/"):
-            names.append(name[len("/usr"):])
-        elif name.startswith(("/lib", "/bin", "/sbin")):
-            names.append("/usr" + name)
-    return list(dict.fromkeys(names))
+    return [found] if resolved == path else [found, aliases(resolved)]
+
+
+def owner_of(path, owned):
+    for names in candidates(path):
+        packages = set().union(*(owned.get(name, set()) for name in names))
+        if packages:
+            return packages
+    return set()
 
 
 class Uses:
@@ -111,6 +126,18 @@ def is_test_path(text):
     return re.search(r"(^|[ /])(tests|examples)/", text) is not None
 
 
+def linked_by_name(word):
+    """The file the linker takes for -lNAME from the system's library folders, if any."""
+    if not word.startswith("-l") or len(word) == 2:
+        return None
+    for folder in LINKER_FOLDERS:
+        for suffix in (".so", ".a"):
+            path = f"{folder}/lib{word[2:]}{suffix}"
+            if os.path.exists(path):
+                return path
+    return None
+
+
 def read_ninja(build, uses):
     """Headers from ninja's dependency log and libraries from the link commands."""
     if not (build / ".ninja_deps").is_file():
@@ -130,8 +157,9 @@ def read_ninja(build, uses):
             continue
         output = command.split(" -o ", 1)[1].split()[0]
         for word in command.split():
-            if word.startswith("/") and LIBRARY_SUFFIX.search(word):
-                uses.add(word, f"linked into {output}", product=not is_test_path(command))
+            library = word if word.startswith("/") and LIBRARY_SUFFIX.search(word) else linked_by_name(word)
+            if library:
+                uses.add(library, f"linked into {output}", product=not is_test_path(command))
 
 
 def main():
@@ -155,11 +183,11 @@ def main():
         read_ninja(build, uses)
 
     files = {**uses.tests, **uses.product}
-    owned = owners({name for path in files for name in candidates(path)})
+    owned = owners({name for path in files for names in candidates(path) for name in names})
     problems = []
     for path, why in sorted(files.items()):
         package_set = product_set if path in uses.product else args.set
-        found = set().union(*(owned.get(name, set()) for name in candidates(path)))
+        found = owner_of(path, owned)
         if not found:
             problems.append(f"{path} ({why}) belongs to no Debian package: install it from Debian, "
                             f"not by hand")

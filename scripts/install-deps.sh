@@ -15,7 +15,8 @@ run_packages=(
   build-essential cmake ninja-build ccache         # tool chain
   libeigen3-dev nlohmann-json3-dev                 # libraries of common/ and formats/
   libcli11-dev                                     # sotool's command line
-  libassimp-dev                                    # geometry files and the actor's BVH motion
+  libassimp-dev zlib1g-dev                         # geometry files and the actor's BVH motion; Assimp's
+                                                   # CMake package links libz.so, which it does not pull in
   libcoin-dev                                      # Open Inventor part files (.iv) through Coin3D; no Qt (SoQt is apart)
   qt6-base-dev                                     # the somod modeler (Qt 6 Widgets; moc comes with it)
   qt6-3d-dev libqt6opengl6-dev                     # its 3D view: Qt3D, whose CMake package needs Qt6OpenGL's

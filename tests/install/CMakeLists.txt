@@ -23,4 +23,11 @@ if(SOMOD_BUILD_GUI AND SOMOD_DPKG_QUERY AND SOMOD_APT_CACHE AND SOMOD_PACKAGE_PY
                    --set test --without libqt6opengl6-dev ${PROJECT_BINARY_DIR})
   set_tests_properties(Packages.TheCheckRefusesAPackageInstallDepsLeavesOut PROPERTIES LABELS unit
     PASS_REGULAR_EXPRESSION "Qt6OpenGLConfig.cmake \\(Qt6OpenGL_DIR in [^)]*CMakeCache.txt\\) comes from libqt6opengl6-dev, which the 'test' packages of scripts/install-deps.sh do not install")
+  # A library linked through a link of a -dev package (libz.so -> libz.so.1): it is the -dev
+  # package that must be installed, not the library's own (a fresh machine lacked zlib1g-dev).
+  add_test(NAME Packages.TheCheckWantsTheDevelopmentPackageOfALinkedLibrary
+           COMMAND ${SOMOD_PACKAGE_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/check-packages.py
+                   --set test --without zlib1g-dev ${PROJECT_BINARY_DIR})
+  set_tests_properties(Packages.TheCheckWantsTheDevelopmentPackageOfALinkedLibrary PROPERTIES LABELS unit
+    PASS_REGULAR_EXPRESSION "libz.so \\(linked into bin/[a-z_]+\\) comes from zlib1g-dev, which the 'test' packages")
 endif()
