@@ -9,6 +9,7 @@ add_library(somod_common
   src/references.cpp
   src/resourcefolder.cpp
   src/smartobject.cpp
+  src/transform.cpp
   src/utf8.cpp
   src/validation/callgraph.cpp
   src/validation/featurechecks.cpp

@@ -32,7 +32,7 @@ set_target_properties(somod_editor PROPERTIES AUTOMOC ON)
 target_include_directories(somod_editor PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/editor)
 target_link_libraries(somod_editor PUBLIC somod::formats Qt6::Widgets PRIVATE Eigen3::Eigen somod::options)
 
-# The 3D view (modeler/view, docs/view.md): Qt3D in the main window, with the runtime's transforms.
+# The 3D view (modeler/view, docs/view.md): Qt3D in the main window, with the model's transforms (common).
 find_package(Qt6 6.4 REQUIRED COMPONENTS 3DCore 3DRender 3DExtras)
 target_sources(somod_editor PRIVATE
   view/manipulator.cpp
@@ -49,7 +49,7 @@ target_sources(somod_editor PRIVATE
   view/viewmath.cpp
 )
 target_include_directories(somod_editor PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/view)
-target_link_libraries(somod_editor PUBLIC Qt6::3DCore Qt6::3DRender Qt6::3DExtras PRIVATE somod::runtime)
+target_link_libraries(somod_editor PUBLIC Qt6::3DCore Qt6::3DRender Qt6::3DExtras)
 if(TARGET somod::geometry)
   target_link_libraries(somod_editor PRIVATE somod::geometry)
   target_compile_definitions(somod_editor PRIVATE SOMOD_VIEW_HAS_GEOMETRY)

@@ -9,7 +9,6 @@ add_library(somod_runtime
   src/scenarioreader.cpp
   src/scene.cpp
   src/trace.cpp
-  src/transform.cpp
   src/user.cpp
 )
 add_library(somod::runtime ALIAS somod_runtime)

@@ -3,12 +3,12 @@
 #include <cmath>
 #include <unordered_map>
 
-#include "somod/runtime/transform.h"
+#include "somod/common/transform.h"
 
 namespace somod::view {
 namespace {
 
-QMatrix4x4 fromAffine(const runtime::Affine& affine)
+QMatrix4x4 fromAffine(const Affine& affine)
 {
     QMatrix4x4 m;
     for (int r = 0; r < 4; ++r)
@@ -21,7 +21,7 @@ QMatrix4x4 fromAffine(const runtime::Affine& affine)
 
 QMatrix4x4 toQt(const Matrix4& m)
 {
-    return fromAffine(runtime::toAffine(m));
+    return fromAffine(toAffine(m));
 }
 
 Matrix4 toMatrix4(const QMatrix4x4& m)
@@ -111,7 +111,7 @@ std::vector<QMatrix4x4> commandMotions(const SmartObject& object, const std::str
         for (std::size_t p = 0; action && p < object.parts.size(); ++p)
             if (object.parts[p].name == line.part) {
                 const double t = line.ini + s * (line.end - line.ini);
-                motions[p] = fromAffine(runtime::ActionMotion(*action).at(t)) * motions[p];
+                motions[p] = fromAffine(ActionMotion(*action).at(t)) * motions[p];
             }
     }
     return motions;
@@ -138,14 +138,14 @@ QMatrix4x4 positionFrame(const Position& position)
 
 namespace {
 
-runtime::Affine affineOf(const Displacement& step)
+Affine affineOf(const Displacement& step)
 {
-    runtime::Affine m = runtime::Affine::Identity();
-    const runtime::Vector axis = runtime::toVector(step.axis).normalized();
+    Affine m = Affine::Identity();
+    const Vector axis = toVector(step.axis).normalized();
     if (step.type == Displacement::Type::Translate) {
         m.translate(axis * step.amount);
     } else if (step.type == Displacement::Type::Rotate) {
-        const runtime::Vector center = runtime::toVector(step.center);
+        const Vector center = toVector(step.center);
         m.translate(center);
         m.rotate(Eigen::AngleAxisd(step.amount * M_PI / 180, axis));
         m.translate(-center);
@@ -153,16 +153,16 @@ runtime::Affine affineOf(const Displacement& step)
     return m;
 }
 
-runtime::Affine affineOf(const std::vector<Displacement>& steps)
+Affine affineOf(const std::vector<Displacement>& steps)
 {
-    runtime::Affine m = runtime::Affine::Identity();
+    Affine m = Affine::Identity();
     for (const auto& step : steps)
         m = affineOf(step) * m;
     return m;
 }
 
 // The file matrix of an affine transform; round-off of a turn (6e-17 for a zero) is dropped.
-Matrix4 fileMatrix(const runtime::Affine& affine)
+Matrix4 fileMatrix(const Affine& affine)
 {
     Matrix4 out;
     for (std::size_t r = 0; r < 4; ++r)
@@ -177,9 +177,9 @@ Matrix4 fileMatrix(const runtime::Affine& affine)
 
 // Where a part rests, in object coordinates: its positioning matrix (thesis table 4.1: "in
 // relation to the object's skeleton root"; the hierarchy says whose motion it follows).
-runtime::Affine restWorld(const SmartObject& object, int part)
+Affine restWorld(const SmartObject& object, int part)
 {
-    return runtime::toAffine(object.parts[std::size_t(part)].matrix);
+    return toAffine(object.parts[std::size_t(part)].matrix);
 }
 
 }  // namespace
@@ -205,16 +205,16 @@ Matrix4 displacedPartMatrix(const SmartObject& object, int part, const std::vect
 
 Position displacedPosition(Position position, const Displacement& step)
 {
-    const runtime::Affine m = affineOf(step);
-    position.point = runtime::toVec3(m * runtime::toVector(position.point));
+    const Affine m = affineOf(step);
+    position.point = somod::toVec3(m * toVector(position.point));
     if (step.type == Displacement::Type::Rotate)
-        position.direction = runtime::toVec3(m.linear() * runtime::toVector(position.direction));
+        position.direction = somod::toVec3(m.linear() * toVector(position.direction));
     return position;
 }
 
 Matrix4 displacedHandMatrix(const Matrix4& hand, const Displacement& step)
 {
-    Matrix4 out = fileMatrix(affineOf(step) * runtime::toAffine(hand));
+    Matrix4 out = fileMatrix(affineOf(step) * toAffine(hand));
     if (step.type == Displacement::Type::Translate)
         for (std::size_t i = 0; i < 12; ++i)
             out.values[i] = hand.values[i];
@@ -224,7 +224,7 @@ Matrix4 displacedHandMatrix(const Matrix4& hand, const Displacement& step)
 Action actionFromDisplacement(const SmartObject& object, int part, const std::vector<Displacement>& steps,
                               const std::string& name)
 {
-    const runtime::Affine frame = restWorld(object, part);
+    const Affine frame = restWorld(object, part);
     Action action;
     action.name = name;
     bool oneTurn = !steps.empty();
@@ -238,9 +238,9 @@ Action actionFromDisplacement(const SmartObject& object, int part, const std::ve
     const bool rigid = (linear * linear.transpose()).isIdentity(1e-9);
     if (oneTurn && rigid) {
         action.type = ActionType::Rotation;
-        const runtime::Affine toPart = frame.inverse();
-        action.center = runtime::toVec3(toPart * runtime::toVector(steps.front().center));
-        action.axis = runtime::toVec3((toPart.linear() * runtime::toVector(steps.front().axis)).normalized());
+        const Affine toPart = frame.inverse();
+        action.center = somod::toVec3(toPart * toVector(steps.front().center));
+        action.axis = somod::toVec3((toPart.linear() * toVector(steps.front().axis)).normalized());
         for (auto& v : action.axis)
             v = std::abs(v) < 1e-12 ? 0 : v;
         action.angle = degrees * M_PI / 180;

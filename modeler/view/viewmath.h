@@ -10,7 +10,7 @@
 namespace somod::view {
 
 // The file convention (row vectors, translation in the last row; common/matrix.h) to Qt's
-// column vectors and back, through the runtime's conversion.
+// column vectors and back, through the model's conversion (somod/common/transform.h), which the runtime uses too.
 QMatrix4x4 toQt(const Matrix4& m);
 Matrix4 toMatrix4(const QMatrix4x4& m);
 inline QVector3D toQt(const Vec3& v) { return {float(v[0]), float(v[1]), float(v[2])}; }

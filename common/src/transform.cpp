@@ -1,9 +1,9 @@
-#include "somod/runtime/transform.h"
+#include "somod/common/transform.h"
 
 #include <Eigen/SVD>
 #include <cmath>
 
-namespace somod::runtime {
+namespace somod {
 
 Affine toAffine(const Matrix4& m)
 {
@@ -87,4 +87,4 @@ Affine ActionMotion::at(double t) const
     return motion;
 }
 
-}  // namespace somod::runtime
+}  // namespace somod
