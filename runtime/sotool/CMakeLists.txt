@@ -16,7 +16,6 @@ target_link_libraries(sotool PRIVATE somod::runtime nlohmann_json::nlohmann_json
 # The command line's parsing and help: CLI11, header only (Debian's libcli11-dev).
 find_package(CLI11 CONFIG REQUIRED)
 target_link_libraries(sotool PRIVATE CLI11::CLI11)
-# mesh-stats reads geometry with Assimp (Debian's libassimp-dev); only sotool links it.
-find_package(assimp REQUIRED)
-target_link_libraries(sotool PRIVATE assimp::assimp)
+# mesh-stats reads a geometry file as the parts' geometry is read: through the geometry library.
+target_link_libraries(sotool PRIVATE somod::geometry)
 install(TARGETS sotool)

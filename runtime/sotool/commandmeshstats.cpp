@@ -1,10 +1,6 @@
-// sotool mesh-stats: reads any file Assimp reads, builds the star-vertex mesh of thesis chapter 3
-// from it and prints what every representation of table 3.2 costs for that mesh.
-#include <assimp/Importer.hpp>
-#include <assimp/postprocess.h>
-#include <assimp/scene.h>
-#include <assimp/version.h>
-
+// sotool mesh-stats: reads any geometry file the geometry library reads (Assimp's formats and
+// Open Inventor through Coin3D), builds the star-vertex mesh of thesis chapter 3 from its
+// triangles and prints what every representation of table 3.2 costs for that mesh.
 #include <bit>
 #include <cstdio>
 #include <iostream>
@@ -15,6 +11,7 @@
 #include "cli11.h"
 #include "command.h"
 #include "somod/common/mesh/meshstats.h"
+#include "somod/formats/geometryreader.h"
 
 namespace somod::cli {
 namespace {
@@ -22,22 +19,24 @@ namespace {
 struct Loaded {
     mesh::IndexedFaceSet mesh;
     std::size_t meshes = 0;
-    std::size_t fileVertices = 0;  // before positions shared by several vertices are joined
-    std::size_t skippedFaces = 0;  // points and lines: no surface
+    std::size_t readVertices = 0;  // as the library gives them, before positions shared by several are joined
+    std::string reader;            // "assimp" or "coin"
+    std::vector<std::string> notes;
 };
 
-// Vertices at the same position are one vertex of the surface, whatever their normals or texture
-// coordinates (files split them at seams), so they are joined by exact position.
+// Vertices at the same position are one vertex of the surface, whatever their normals (the
+// library keeps a vertex per position and normal, as a renderer needs), so they are joined by
+// exact position.
 class Welder {
 public:
     explicit Welder(mesh::IndexedFaceSet& mesh) : mesh_(mesh) {}
-    std::uint32_t add(const aiVector3D& p)
+    std::uint32_t add(const float* p)
     {
         const auto bits = [](float value) { return std::bit_cast<std::uint32_t>(value == 0.0f ? 0.0f : value); };
-        const Key key{bits(p.x), bits(p.y), bits(p.z)};
+        const Key key{bits(p[0]), bits(p[1]), bits(p[2])};
         const auto [it, added] = index_.try_emplace(key, static_cast<std::uint32_t>(mesh_.vertexCount()));
         if (added)
-            mesh_.addVertex({p.x, p.y, p.z});
+            mesh_.addVertex({p[0], p[1], p[2]});
         return it->second;
     }
 
@@ -56,31 +55,23 @@ private:
     std::unordered_map<Key, std::uint32_t, Hash> index_;
 };
 
-// Every mesh of the scene as one indexed face set (its meshes stay separate parts; node transforms
-// do not change the topology, so they are not applied).
-Loaded toFaceSet(const aiScene& scene)
+// Every mesh of the geometry (one per material) as one indexed face set, its triangles in the
+// library's order; the meshes stay separate parts (placement does not change the topology).
+Loaded toFaceSet(const Geometry& geometry)
 {
     Loaded loaded;
-    loaded.meshes = scene.mNumMeshes;
-    for (unsigned m = 0; m < scene.mNumMeshes; ++m) {
-        const aiMesh& source = *scene.mMeshes[m];
-        loaded.fileVertices += source.mNumVertices;
-        Welder welder(loaded.mesh);  // per mesh: parts that only touch stay apart
-        std::vector<std::uint32_t> vertexOf(source.mNumVertices);
-        for (unsigned v = 0; v < source.mNumVertices; ++v)
-            vertexOf[v] = welder.add(source.mVertices[v]);
-        std::vector<std::uint32_t> face;
-        for (unsigned f = 0; f < source.mNumFaces; ++f) {
-            const aiFace& in = source.mFaces[f];
-            if (in.mNumIndices < 3) {
-                ++loaded.skippedFaces;
-                continue;
-            }
-            face.clear();
-            for (unsigned i = 0; i < in.mNumIndices; ++i)
-                face.push_back(vertexOf[in.mIndices[i]]);
-            loaded.mesh.addFace(face);
-        }
+    loaded.meshes = geometry.meshes.size();
+    loaded.reader = geometry.reader;
+    loaded.notes = geometry.notes;
+    for (const auto& source : geometry.meshes) {
+        loaded.readVertices += source.vertexCount();
+        Welder welder(loaded.mesh);  // per mesh: meshes that only touch stay apart
+        std::vector<std::uint32_t> vertexOf(source.vertexCount());
+        for (std::size_t v = 0; v < vertexOf.size(); ++v)
+            vertexOf[v] = welder.add(source.buffers.positions.data() + 3 * v);
+        const auto& triangles = source.buffers.triangles;
+        for (std::size_t t = 0; t + 2 < triangles.size(); t += 3)
+            loaded.mesh.addFace({vertexOf[triangles[t]], vertexOf[triangles[t + 1]], vertexOf[triangles[t + 2]]});
     }
     return loaded;
 }
@@ -96,12 +87,13 @@ void printText(std::ostream& out, const std::string& file, const Loaded& loaded,
 {
     out << file << ": " << loaded.meshes << (loaded.meshes == 1 ? " mesh, " : " meshes, ") << stats.vertices
         << " vertices";
-    if (loaded.fileVertices != stats.vertices)
-        out << " (" << loaded.fileVertices << " in the file, joined where they share a position)";
+    if (loaded.readVertices != stats.vertices)
+        out << " (" << loaded.readVertices << " as read, joined where they share a position)";
     out << ", " << stats.faces << " faces (" << stats.triangles << " triangles), " << stats.edges << " edges, "
         << stats.boundaryLoops << " boundary loops\n";
-    if (loaded.skippedFaces > 0)
-        out << loaded.skippedFaces << " points and lines left out (they bound no surface)\n";
+    out << "read with " << (loaded.reader == "coin" ? "Coin3D" : "Assimp") << "; one mesh per material\n";
+    for (const auto& note : loaded.notes)
+        out << "note: " << note << '\n';
     out << "mean degree k = " << fixed(stats.meanDegree, 2) << ", maximum degree " << stats.maxDegree << "\n\n";
     char line[160];
     std::snprintf(line, sizeof line, "%-24s %12s %15s %10s\n", "representation", "bytes", "bytes/triangle",
@@ -123,16 +115,17 @@ void printText(std::ostream& out, const std::string& file, const Loaded& loaded,
 void printJson(std::ostream& out, const std::string& file, const Loaded& loaded, const mesh::MeshStats& stats)
 {
     nlohmann::ordered_json json = {{"file", file},
+                                   {"reader", loaded.reader},
                                    {"meshes", loaded.meshes},
                                    {"vertices", stats.vertices},
-                                   {"vertices_in_file", loaded.fileVertices},
+                                   {"vertices_as_read", loaded.readVertices},
                                    {"faces", stats.faces},
                                    {"triangles", stats.triangles},
                                    {"edges", stats.edges},
                                    {"boundary_loops", stats.boundaryLoops},
-                                   {"skipped_points_and_lines", loaded.skippedFaces},
                                    {"mean_degree", stats.meanDegree},
-                                   {"max_degree", stats.maxDegree}};
+                                   {"max_degree", stats.maxDegree},
+                                   {"notes", loaded.notes}};
     auto& list = json["representations"] = nlohmann::ordered_json::array();
     for (const auto& layout : stats.layouts) {
         const auto perTriangle = stats.bytesPerTriangle(layout);
@@ -147,9 +140,9 @@ void printJson(std::ostream& out, const std::string& file, const Loaded& loaded,
     out << json.dump(2) << '\n';
 }
 
-int fileError(const std::string& file, const std::string& message)
+int fileError(const std::string& file, const std::string& message, std::uint32_t line = 0)
 {
-    std::cout << Diagnostic{Severity::Error, file, {}, message}.toString() << '\n';
+    std::cout << Diagnostic{Severity::Error, file, {line, 1}, message}.toString() << '\n';
     return failure;
 }
 
@@ -161,33 +154,21 @@ struct MeshStatsOptions {
 int meshStats(const MeshStatsOptions& options)
 {
     const auto& file = options.file;
-    std::error_code ignored;
-    if (!std::filesystem::is_regular_file(file, ignored))
+    const auto read = readGeometryFile(file);
+    if (read.missing)
         return fileError(file, "no such file");
-
-    Assimp::Importer importer;
-    const auto extension = std::filesystem::path(file).extension().string();
-    if (!importer.IsExtensionSupported(extension)) {
-        std::string message = "Assimp " + std::to_string(aiGetVersionMajor()) + "." +
-                              std::to_string(aiGetVersionMinor()) + " has no reader for '" + extension + "' files";
-        if (extension == ".iv")
-            message += " (Open Inventor; convert the file to OBJ, PLY, OFF, glTF or another format Assimp reads)";
-        return fileError(file, message);
-    }
-    const aiScene* scene = importer.ReadFile(file, aiProcess_JoinIdenticalVertices);
-    if (scene == nullptr)
-        return fileError(file, std::string("Assimp cannot read it: ") + importer.GetErrorString());
-    const auto loaded = toFaceSet(*scene);
-    if (loaded.mesh.faceCount() == 0)
-        return fileError(file, "it holds no faces (Assimp found " + std::to_string(loaded.meshes) + " meshes)");
+    if (!read.ok())
+        return fileError(file, read.problem, read.line);
+    const auto loaded = toFaceSet(*read.geometry);
     const auto result = mesh::measureMesh(loaded.mesh);
     if (!result.ok()) {
         for (const auto& error : result.errors)
             fileError(file, "the mesh is not an oriented manifold: " + error.message);
         if (result.errorCount > result.errors.size())
             fileError(file, std::to_string(result.errorCount - result.errors.size()) + " more problems");
-        std::cerr << "sotool: faces and vertices are numbered from 0 in the order Assimp reads them, after "
-                     "vertices at the same position are joined\n";
+        std::cerr << "sotool: faces are the file's triangles and are numbered from 0, mesh after mesh (one per "
+                     "material), as the geometry library reads them; vertices from 0 after those at the same "
+                     "position are joined\n";
         return failure;
     }
     if (options.json)
@@ -203,17 +184,19 @@ Command meshStatsCommand(CLI::App& sotool)
 {
     auto options = std::make_shared<MeshStatsOptions>();
     auto* command = sotool.add_subcommand(
-        "mesh-stats", "a mesh file read with Assimp: counts, mean degree, bytes per triangle of each structure");
-    command->add_option("FILE", options->file, "a geometry file Assimp reads (OBJ, glTF, PLY, STL, OFF, ...)")
+        "mesh-stats", "a geometry file's mesh: counts, mean degree, bytes per triangle of each structure");
+    command->add_option("FILE", options->file,
+                        "a geometry file as parts name them (Open Inventor .iv, OBJ, glTF, PLY, STL, OFF, ...)")
         ->required();
     command->add_flag("--json", options->json, "print the same as one JSON object");
     command->footer(
-        "Vertices that share a position are joined, the star-vertex mesh of thesis chapter 3 is built, and the "
-        "counts (vertices, faces, triangles, edges, boundary loops), the mean and largest degree, and the bytes "
-        "and bytes per triangle of every structure of table 3.2 are printed next to the shared-vertex baselines "
-        "(docs/mesh.md).\n\n"
-        "Exit codes: 0 measured, 1 the file cannot be read or its mesh is not an oriented manifold (the faces at "
-        "fault are named), 2 an unusable call.");
+        "The file is read as the geometry library reads a part's file (Assimp's formats, Open Inventor through "
+        "Coin3D), vertices that share a position are joined, the star-vertex mesh of thesis chapter 3 is built "
+        "from the triangles, and the counts (vertices, faces, triangles, edges, boundary loops), the mean and "
+        "largest degree, and the bytes and bytes per triangle of every structure of table 3.2 are printed next "
+        "to the shared-vertex baselines (docs/mesh.md).\n\n"
+        "Exit codes: 0 measured, 1 the file cannot be read (at the line where the reader knows it) or its mesh "
+        "is not an oriented manifold (the faces at fault are named), 2 an unusable call.");
     return {command, [options] { return meshStats(*options); }, "a file", "one file"};
 }
 
