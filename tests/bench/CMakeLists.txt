@@ -33,3 +33,6 @@ if(SOMOD_BUILD_GUI)
   target_link_libraries(bench_view PRIVATE somod_bench_support somod_editor Qt6::3DLogic somod::options)
   target_compile_definitions(bench_view PRIVATE SOMOD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
+
+# The summary line every benchmark prints: what is met, what did not run, the exit code.
+somod_test(benchreport_tests unit benchreport_test.cpp LIBS somod_bench_support nlohmann_json::nlohmann_json)

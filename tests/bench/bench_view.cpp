@@ -12,6 +12,7 @@
 #include <Qt3DRender/QRenderSettings>
 #include <algorithm>
 #include <cstdio>
+#include <optional>
 
 #include "benchreport.h"
 #include "document.h"
@@ -22,8 +23,8 @@ using namespace somod;
 namespace {
 
 // Milliseconds per frame: the view renders continuously (every frame draws everything anew)
-// for `seconds`, and Qt3D's frame action counts the frames.
-double frameTime(view::ObjectView& view, double seconds)
+// for `seconds`, and Qt3D's frame action counts the frames; none when no frame was drawn.
+std::optional<double> frameTime(view::ObjectView& view, double seconds)
 {
     view.frameAll();
     view.capture();  // the scene is up
@@ -39,18 +40,19 @@ double frameTime(view::ObjectView& view, double seconds)
     const double elapsed = double(timer.nsecsElapsed()) / 1e6;
     view.rootEntity()->removeComponent(counter);
     delete counter;
-    return frames > 0 ? elapsed / frames : -1;
+    return frames > 0 ? std::optional(elapsed / frames) : std::nullopt;
 }
 
-// Milliseconds from asking for a frame to having it read back, the slowest path a test takes.
-double captureTime(view::ObjectView& view, int frames)
+// Milliseconds from asking for a frame to having it read back, the slowest path a test takes;
+// none when a frame could not be read back.
+std::optional<double> captureTime(view::ObjectView& view, int frames)
 {
     view.capture();
     QElapsedTimer timer;
     timer.start();
     for (int i = 0; i < frames; ++i)
         if (view.capture().isNull())
-            return -1;
+            return std::nullopt;
     return double(timer.nsecsElapsed()) / 1e6 / frames;
 }
 
@@ -107,8 +109,8 @@ int main(int argc, char** argv)
     auto* window = static_cast<Qt3DExtras::Qt3DWindow*>(view.renderWindow());
     window->renderSettings()->setRenderPolicy(Qt3DRender::QRenderSettings::Always);
     const double seconds = quick ? 4 : 15;
-    const double oneDesk = frameTime(view, seconds);
-    const double oneCapture = captureTime(view, quick ? 10 : 30);
+    const auto oneDesk = frameTime(view, seconds);
+    const auto oneCapture = captureTime(view, quick ? 10 : 30);
 
     // 100 desks, 10 by 10, 2.5 m apart.
     std::vector<QMatrix4x4> placements;
@@ -119,14 +121,13 @@ int main(int argc, char** argv)
             placements.push_back(m);
         }
     view.scene().rebuild(document->object(), document->fileName(), placements);
-    const double hundredDesks = frameTime(view, seconds);
+    const auto hundredDesks = frameTime(view, seconds);
 
     const std::string machine = "1280x720, Mesa";
-    bench::printReport("bench_view",
+    return bench::printReport("bench_view",
                        {{"open desk with geometry to first frame", openMs, 1000, "budget (issue 6)", "ms", 1.0},
                         {"process start to first desk frame", startMs, 1000, "budget (issue 6)", "ms", std::nullopt},
                         {"frame, 1 desk, " + machine, oneDesk, 20, "budget (issue 6)", "ms", std::nullopt},
                         {"frame read back, 1 desk, " + machine, oneCapture, 20, "budget (issue 6)", "ms", std::nullopt},
                         {"frame, 100 desks, " + machine, hundredDesks, 20, "budget (issue 6)", "ms", 1.0}});
-    return 0;
 }

@@ -1,6 +1,7 @@
 #include "benchreport.h"
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <ctime>
 #include <fstream>
@@ -43,26 +44,66 @@ std::string today()
     return text;
 }
 
-void printReport(const std::string& benchmark, const std::vector<Comparison>& results)
+Verdict judge(const Comparison& comparison)
 {
-    std::printf("\n%-58s %12s %12s %8s %8s  %s\n", "case", "ours", "peer", "ratio", "target", "peer");
-    nlohmann::ordered_json summary = {{"benchmark", benchmark}, {"date", today()}, {"machine", describeMachine()}};
-    auto& list = summary["results"] = nlohmann::ordered_json::array();
-    for (const auto& r : results) {
-        const double ratio = r.peer > 0 ? r.ours / r.peer : 0;
-        const bool met = !r.target || ratio <= *r.target;
-        char target[16] = "-";
-        if (r.target)
-            std::snprintf(target, sizeof target, "%.2f", *r.target);
-        std::printf("%-58s %9.3f %-2s %9.3f %-2s %8.3f %8s  %s%s\n", r.name.c_str(), r.ours, r.unit.c_str(), r.peer,
-                    r.unit.c_str(), ratio, target, r.peerName.c_str(), met ? "" : "  (target missed)");
-        nlohmann::ordered_json item = {{"case", r.name},   {"ours", r.ours}, {"peer", r.peer},
-                                       {"peer_name", r.peerName}, {"unit", r.unit}, {"ratio", ratio}};
-        item["target"] = r.target ? nlohmann::ordered_json(*r.target) : nlohmann::ordered_json(nullptr);
-        item["met"] = r.target ? nlohmann::ordered_json(met) : nlohmann::ordered_json(nullptr);
-        list.push_back(item);
+    const auto measured = [](const std::optional<double>& figure) {
+        return figure && std::isfinite(*figure) && *figure > 0;
+    };
+    Verdict verdict;
+    verdict.ran = measured(comparison.ours) && measured(comparison.peer);
+    if (!verdict.ran) {
+        verdict.met = false;
+        return verdict;
     }
-    std::cout << summary.dump() << std::endl;
+    verdict.ratio = *comparison.ours / *comparison.peer;
+    if (comparison.target)
+        verdict.met = *verdict.ratio <= *comparison.target;
+    return verdict;
+}
+
+int printReport(const std::string& benchmark, const std::vector<Comparison>& results)
+{
+    return printReport(std::cout, benchmark, results);
+}
+
+int printReport(std::ostream& out, const std::string& benchmark, const std::vector<Comparison>& results)
+{
+    using Json = nlohmann::ordered_json;
+    const auto orNull = [](const auto& value) { return value ? Json(*value) : Json(nullptr); };
+    const auto cell = [](const std::optional<double>& value, int decimals) {
+        char text[32] = "-";
+        if (value)
+            std::snprintf(text, sizeof text, "%.*f", decimals, *value);
+        return std::string(text);
+    };
+    char line[512];
+    std::snprintf(line, sizeof line, "\n%-58s %12s %12s %8s %8s  %s\n", "case", "ours", "peer", "ratio", "target",
+                  "peer");
+    out << line;
+    Json summary = {{"benchmark", benchmark}, {"date", today()}, {"machine", describeMachine()}};
+    auto& list = summary["results"] = Json::array();
+    bool allRan = true;
+    for (const auto& r : results) {
+        const Verdict verdict = judge(r);
+        allRan = allRan && verdict.ran;
+        const char* remark = !verdict.ran ? "  (did not run: not met)" : verdict.met == false ? "  (target missed)" : "";
+        std::snprintf(line, sizeof line, "%-58s %9s %-2s %9s %-2s %8s %8s  %s%s\n", r.name.c_str(),
+                      cell(r.ours, 3).c_str(), r.unit.c_str(), cell(r.peer, 3).c_str(), r.unit.c_str(),
+                      cell(verdict.ratio, 3).c_str(), cell(r.target, 2).c_str(), r.peerName.c_str(), remark);
+        out << line;
+        list.push_back({{"case", r.name},
+                        {"ours", orNull(r.ours)},
+                        {"peer", orNull(r.peer)},
+                        {"peer_name", r.peerName},
+                        {"unit", r.unit},
+                        {"ratio", orNull(verdict.ratio)},
+                        {"target", orNull(r.target)},
+                        {"met", orNull(verdict.met)}});
+    }
+    if (!allRan)
+        out << "\nsome cases did not run (no figure, or a figure at or below 0): they are not met\n";
+    out << summary.dump() << std::endl;
+    return allRan ? 0 : 1;
 }
 
 bool takeQuickFlag(int& argc, char** argv)
