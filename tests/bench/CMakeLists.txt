@@ -2,7 +2,7 @@
 # in one run and prints the ratios; --quick runs in under a minute.
 find_package(benchmark REQUIRED)
 
-add_library(somod_bench_support STATIC benchreport.cpp generate.cpp)
+add_library(somod_bench_support STATIC benchreport.cpp floors.cpp generate.cpp interleaved.cpp)
 target_include_directories(somod_bench_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(somod_bench_support PUBLIC somod::formats benchmark::benchmark
                       PRIVATE nlohmann_json::nlohmann_json somod::options)

@@ -6,13 +6,14 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <functional>
 #include <map>
 #include <random>
 #include <string>
 #include <vector>
 
 #include "benchreport.h"
+#include "floors.h"
+#include "interleaved.h"
 #include "openmeshpeer.h"
 #include "somod/common/mesh/baselines.h"
 #include "somod/common/mesh/primitives.h"
@@ -44,65 +45,6 @@ struct Settings {
     bool quick = false;
     int repetitions = 7;
     double minTime = 0.1;
-};
-
-// Collects each run's time per iteration under the name before its "#", and prints one line
-// per name once all of its repetitions are in.
-class Collector : public benchmark::BenchmarkReporter {
-public:
-    bool ReportContext(const Context&) override { return true; }
-    void ReportRuns(const std::vector<Run>& runs) override
-    {
-        for (const auto& run : runs) {
-            const auto& name = run.run_name.function_name;
-            times_[name.substr(0, name.find('#'))].push_back(run.GetAdjustedRealTime());
-        }
-    }
-    // Nanoseconds per iteration, the median of each name's repetitions.
-    std::map<std::string, double> medians()
-    {
-        std::map<std::string, double> result;
-        for (auto& [name, times] : times_) {
-            std::sort(times.begin(), times.end());
-            result[name] = times[times.size() / 2];
-            std::printf("  %-16s %14.0f ns (median of %zu, %.0f to %.0f)\n", name.c_str(), result[name], times.size(),
-                        times.front(), times.back());
-        }
-        return result;
-    }
-
-private:
-    std::map<std::string, std::vector<double>> times_;
-};
-
-// Benchmarks registered repetition by repetition, round robin (A1 B1 C1 A2 B2 C2 ...): on a
-// shared machine a change of load then falls on both sides of every ratio alike.
-class Interleaved {
-public:
-    void add(std::string name, std::function<void()> work, bool once = false)
-    {
-        items_.push_back({std::move(name), std::move(work), once});
-    }
-    void registerAll(const Settings& settings) const
-    {
-        for (int repetition = 0; repetition < settings.repetitions; ++repetition)
-            for (const auto& item : items_)
-                benchmark::RegisterBenchmark((item.name + "#" + std::to_string(repetition)).c_str(),
-                                             [work = &item.work](benchmark::State& state) {
-                                                 for (auto _ : state)
-                                                     (*work)();
-                                             })
-                    ->Unit(benchmark::kNanosecond)
-                    ->MinTime(item.once ? 0.001 : settings.minTime);  // a build is long enough alone
-    }
-
-private:
-    struct Item {
-        std::string name;
-        std::function<void()> work;
-        bool once;
-    };
-    std::vector<Item> items_;
 };
 
 template <typename Mesh>
@@ -159,7 +101,7 @@ public:
     explicit Run(Settings settings) : settings_(settings) {}
 
     void measure(const MeshCase& c);
-    void report();
+    int report();
 
 private:
     void measureMemory(const MeshCase& c, const IndexedFaceSet& input, const GeneralStarMesh& general,
@@ -226,67 +168,87 @@ void Run::measure(const MeshCase& c)
     }
 
     checkKernels(general, minimal, out);
+    // The neighbours in the order the pass visits them, for the random-gather floor.
+    std::vector<std::uint32_t> neighbours;
+    neighbours.reserve(general.travelCount());
+    for (std::uint32_t v = 0; v < n; ++v) {
+        const auto star = general.star(v);
+        for (std::uint32_t i = 0; i < star.size(); ++i)
+            neighbours.push_back(star[i]);
+    }
+    const GatherFloor gather(std::move(neighbours), general.positions());
     const auto s = settings_;
-    Interleaved runs;
-    runs.add("smooth_general", [&] { smooth(general, out); benchmark::ClobberMemory(); });
-    runs.add("smooth_travel", [&] { smoothByTravel(general, out); benchmark::ClobberMemory(); });
-    runs.add("smooth_minimal", [&] { smooth(minimal, out); benchmark::ClobberMemory(); });
-    runs.add("smooth_openmesh", [&] { peer.smooth(out); benchmark::ClobberMemory(); });
-    runs.add("floor", [&] { benchmark::DoNotOptimize(floor.run()); });
-    runs.add("rot_general", [&] { benchmark::DoNotOptimize(rotChain(general, 0, chain)); });
-    runs.add("rot_openmesh", [&] { benchmark::DoNotOptimize(peer.rotChain(0, chain)); });
-    runs.add("nxt_general", [&] { benchmark::DoNotOptimize(nxtChain(general, 0, chain)); });
-    runs.add("nxt_minimal", [&] { benchmark::DoNotOptimize(nxtChain(minimal, 0, chain)); });
-    runs.add("nxt_openmesh", [&] { benchmark::DoNotOptimize(peer.nxtChain(0, chain)); });
-    runs.add("sym_general", [&] { benchmark::DoNotOptimize(symChain(general, 0, chain)); });
-    runs.add("sym_openmesh", [&] { benchmark::DoNotOptimize(peer.symChain(0, chain)); });
-    runs.add("walk_general", [&] { benchmark::DoNotOptimize(walk(general, 0, turns)); });
-    runs.add("walk_uniform", [&] { benchmark::DoNotOptimize(walk(uniform, 0, turns)); });
-    runs.add("walk_openmesh", [&] { benchmark::DoNotOptimize(peer.walk(0, turns)); });
+    const double time = s.minTime, once = 0.001;  // a build is long enough alone
+    Interleaved runs(benchmark::kNanosecond);
+    runs.add("smooth_general", [&] { smooth(general, out); benchmark::ClobberMemory(); }, time);
+    runs.add("smooth_travel", [&] { smoothByTravel(general, out); benchmark::ClobberMemory(); }, time);
+    runs.add("smooth_minimal", [&] { smooth(minimal, out); benchmark::ClobberMemory(); }, time);
+    runs.add("smooth_openmesh", [&] { peer.smooth(out); benchmark::ClobberMemory(); }, time);
+    runs.add("floor", [&] { benchmark::DoNotOptimize(floor.run()); }, time);
+    if (c.shuffled)
+        runs.add("gather", [&] { benchmark::DoNotOptimize(gather.run()); }, time);
+    runs.add("rot_general", [&] { benchmark::DoNotOptimize(rotChain(general, 0, chain)); }, time);
+    runs.add("rot_openmesh", [&] { benchmark::DoNotOptimize(peer.rotChain(0, chain)); }, time);
+    runs.add("nxt_general", [&] { benchmark::DoNotOptimize(nxtChain(general, 0, chain)); }, time);
+    runs.add("nxt_minimal", [&] { benchmark::DoNotOptimize(nxtChain(minimal, 0, chain)); }, time);
+    runs.add("nxt_openmesh", [&] { benchmark::DoNotOptimize(peer.nxtChain(0, chain)); }, time);
+    runs.add("sym_general", [&] { benchmark::DoNotOptimize(symChain(general, 0, chain)); }, time);
+    runs.add("sym_openmesh", [&] { benchmark::DoNotOptimize(peer.symChain(0, chain)); }, time);
+    runs.add("walk_general", [&] { benchmark::DoNotOptimize(walk(general, 0, turns)); }, time);
+    runs.add("walk_uniform", [&] { benchmark::DoNotOptimize(walk(uniform, 0, turns)); }, time);
+    runs.add("walk_openmesh", [&] { benchmark::DoNotOptimize(peer.walk(0, turns)); }, time);
     const bool timeBuilds = !s.quick || c.vertices() < 1'000'000;
     if (timeBuilds) {
-        runs.add("build_general", [&] { benchmark::DoNotOptimize(GeneralStarMesh::build(input)); }, true);
-        runs.add("build_openmesh", [&] { const OpenMeshPeer built(input); benchmark::DoNotOptimize(&built); }, true);
+        runs.add("build_general", [&] { benchmark::DoNotOptimize(GeneralStarMesh::build(input)); }, once);
+        runs.add("build_openmesh", [&] { const OpenMeshPeer built(input); benchmark::DoNotOptimize(&built); }, once);
     }
-    runs.registerAll(s);
-    Collector collector;
-    benchmark::RunSpecifiedBenchmarks(&collector);
-    benchmark::ClearRegisteredBenchmarks();
-    auto t = collector.medians();
+    const Medians t = runs.run(s.repetitions);
 
     const double vertices = n;
     const std::string peerName = OpenMeshPeer::name();
-    smoothing_.push_back({"one-ring pass, " + c.label(), t["smooth_general"] / vertices,
-                          t["smooth_openmesh"] / vertices, peerName + " vv_range", "ns/vertex", 0.1});
-    smoothing_.push_back({"one-ring pass, minimal layout, " + c.label(), t["smooth_minimal"] / vertices,
-                          t["smooth_openmesh"] / vertices, peerName + " vv_range", "ns/vertex", 0.1});
-    smoothing_.push_back({"one-ring pass written with Travel::rot, " + c.label(), t["smooth_travel"] / vertices,
-                          t["smooth_openmesh"] / vertices, peerName + " vv_range", "ns/vertex", std::nullopt});
+    smoothing_.push_back({"one-ring pass, " + c.label(), t.per("smooth_general", vertices),
+                          t.per("smooth_openmesh", vertices), peerName + " vv_range", "ns/vertex", 0.1});
+    smoothing_.push_back({"one-ring pass, minimal layout, " + c.label(), t.per("smooth_minimal", vertices),
+                          t.per("smooth_openmesh", vertices), peerName + " vv_range", "ns/vertex", 0.1});
+    // Like for like: the plain loop any algorithm writes (Travel::rot) against OpenMesh's own plain
+    // loop, without the SSE kernel over StarRange that the target above sets against it.
+    smoothing_.push_back({"one-ring pass, like for like: Travel::rot loop vs vv_range, " + c.label(),
+                          t.per("smooth_travel", vertices), t.per("smooth_openmesh", vertices),
+                          peerName + " vv_range", "ns/vertex", std::nullopt});
+    const auto floorTime = t.at("floor");
     char floorName[96];
     std::snprintf(floorName, sizeof floorName, "bandwidth floor: %.0f bytes/vertex at %.1f GB/s",
-                  static_cast<double>(floor.bytes()) / vertices, static_cast<double>(floor.bytes()) / t["floor"]);
-    floors_.push_back({"one-ring pass vs memory-bandwidth floor, " + c.label(), t["smooth_general"] / vertices,
-                       t["floor"] / vertices, floorName, "ns/vertex", 2.0});
+                  static_cast<double>(floor.bytes()) / vertices,
+                  floorTime ? static_cast<double>(floor.bytes()) / *floorTime : 0.0);
+    floors_.push_back({"one-ring pass vs memory-bandwidth floor, " + c.label(), t.per("smooth_general", vertices),
+                       t.per("floor", vertices), floorName, "ns/vertex", 2.0});
+    if (c.shuffled) {
+        char gatherName[96];
+        std::snprintf(gatherName, sizeof gatherName, "random-gather floor: %.1f scattered 12-byte reads/vertex",
+                      static_cast<double>(gather.gathers()) / vertices);
+        floors_.push_back({"one-ring pass vs random-gather floor, " + c.label(), t.per("smooth_general", vertices),
+                           t.per("gather", vertices), gatherName, "ns/vertex", std::nullopt});
+    }
     if (c.tiling == Tiling::Triangles || !s.quick) {
         const double ops = chain;
         for (const auto* op : {"rot", "nxt", "sym"})
-            operators_.push_back({std::string(op) + " chain, " + c.label(), t[std::string(op) + "_general"] / ops,
-                                  t[std::string(op) + "_openmesh"] / ops, peerName + " half-edge handles",
+            operators_.push_back({std::string(op) + " chain, " + c.label(), t.per(std::string(op) + "_general", ops),
+                                  t.per(std::string(op) + "_openmesh", ops), peerName + " half-edge handles",
                                   "ns/op", std::nullopt});
-        operators_.push_back({"nxt chain, minimal layout (O(d) search), " + c.label(), t["nxt_minimal"] / ops,
-                              t["nxt_openmesh"] / ops, peerName + " half-edge handles", "ns/op", std::nullopt});
+        operators_.push_back({"nxt chain, minimal layout (O(d) search), " + c.label(), t.per("nxt_minimal", ops),
+                              t.per("nxt_openmesh", ops), peerName + " half-edge handles", "ns/op", std::nullopt});
         const double steps = static_cast<double>(walkOps);
-        operators_.push_back({"random walk (sym, 1..k-1 rot), " + c.label(), t["walk_general"] / steps,
-                              t["walk_openmesh"] / steps, peerName + " half-edge handles", "ns/op", std::nullopt});
-        operators_.push_back({"random walk, uniform layout, " + c.label(), t["walk_uniform"] / steps,
-                              t["walk_openmesh"] / steps, peerName + " half-edge handles", "ns/op", std::nullopt});
+        operators_.push_back({"random walk (sym, 1..k-1 rot), " + c.label(), t.per("walk_general", steps),
+                              t.per("walk_openmesh", steps), peerName + " half-edge handles", "ns/op", std::nullopt});
+        operators_.push_back({"random walk, uniform layout, " + c.label(), t.per("walk_uniform", steps),
+                              t.per("walk_openmesh", steps), peerName + " half-edge handles", "ns/op", std::nullopt});
     }
     if (timeBuilds)
-        building_.push_back({"build from faces, " + c.label(), t["build_general"] / 1e6, t["build_openmesh"] / 1e6,
+        building_.push_back({"build from faces, " + c.label(), t.per("build_general", 1e6), t.per("build_openmesh", 1e6),
                              peerName + " reserve + add_face", "ms", std::nullopt});
 }
 
-void Run::report()
+int Run::report()
 {
     std::printf("\nTable 3.2, measured: bytes per triangle (2n triangles on a torus of n vertices), measured "
                 "(thesis formula)\n%-24s", "structure");
@@ -323,7 +285,7 @@ void Run::report()
     }
     for (const auto* list : {&smoothing_, &floors_, &operators_, &building_})
         results.insert(results.end(), list->begin(), list->end());
-    printReport("bench_starvertex", results);
+    return printReport("bench_starvertex", results);
 }
 
 }  // namespace
@@ -353,7 +315,7 @@ int main(int argc, char** argv)
     Run run(settings);
     for (const auto& c : cases)
         run.measure(c);
-    run.report();
+    const int exit = run.report();
     benchmark::Shutdown();
-    return 0;
+    return exit;
 }

@@ -1,17 +1,12 @@
 #include "openmeshpeer.h"
 
 #include <OpenMesh/Core/Mesh/PolyMesh_ArrayKernelT.hh>
-#include <malloc.h>
+
+#include "floors.h"
 
 namespace somod::bench {
 
 using PolyMesh = OpenMesh::PolyMesh_ArrayKernelT<>;
-
-std::size_t heapBytesInUse()
-{
-    const auto info = mallinfo2();
-    return info.uordblks + info.hblkhd;
-}
 
 struct OpenMeshPeer::Impl {
     PolyMesh mesh;

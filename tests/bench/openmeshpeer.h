@@ -11,9 +11,6 @@
 
 namespace somod::bench {
 
-// Heap bytes in use (glibc's mallinfo2): what a structure really holds, allocator slack included.
-std::size_t heapBytesInUse();
-
 class OpenMeshPeer {
 public:
     static const char* name() { return "OpenMesh 9.0"; }

@@ -1,10 +1,10 @@
 #pragma once
 
 // What bench_starvertex times on our side, written against the travel interface only (as any
-// algorithm on the mesh is), and the streaming kernel that gives the memory-bandwidth floor.
+// algorithm on the mesh is), and the random-gather floor of a shuffled mesh; the bandwidth
+// floor is in floors.h.
 #include <Eigen/Core>
 #include <cstdint>
-#include <cstring>
 #include <vector>
 
 #include "somod/common/mesh/starvertex.h"
@@ -193,54 +193,44 @@ std::uint32_t walk(const Mesh& mesh, std::uint32_t vertex, const std::vector<std
     return t.vertex() + t.dart().rank;
 }
 
-// Reads `in` and writes `out` front to back, 16 bytes at a time: the least time any pass that
-// reads and writes as many bytes can take, at whatever level of the memory they live in.
-class StreamFloor {
+// Reads `indices` front to back and sums the positions they name, as the pass sums them
+// (PositionSum), four sums at a time: the gathers any pass over the same neighbours must make,
+// in the same order, with nothing else around them. On a shuffled mesh they land anywhere, and
+// their cost, not the bandwidth, is the floor.
+class GatherFloor {
 public:
-    StreamFloor(std::size_t readBytes, std::size_t writeBytes)
-        : in_(readBytes / sizeof(Block) + 1), out_(writeBytes / sizeof(Block) + 1)
+    GatherFloor(std::vector<std::uint32_t> indices, std::vector<Eigen::Vector3f> positions)
+        : indices_(std::move(indices)), positions_(std::move(positions))
     {
-        std::memset(static_cast<void*>(in_.data()), 1, in_.size() * sizeof(Block));
     }
 
-    std::uint64_t run()
+    Eigen::Vector3f run() const
     {
-#if defined(__SSE2__)
-        __m128i a = _mm_setzero_si128(), b = a, c = a, d = a;
-        const auto* p = reinterpret_cast<const __m128i*>(in_.data());
-        const std::size_t n = in_.size() * 2;
+        const Eigen::Vector3f zero = Eigen::Vector3f::Zero();
+        PositionSum a(zero), b(zero), c(zero), d(zero);
+        const std::size_t n = indices_.size();
         std::size_t i = 0;
         for (; i + 4 <= n; i += 4) {
-            a = _mm_add_epi64(a, _mm_load_si128(p + i));
-            b = _mm_add_epi64(b, _mm_load_si128(p + i + 1));
-            c = _mm_add_epi64(c, _mm_load_si128(p + i + 2));
-            d = _mm_add_epi64(d, _mm_load_si128(p + i + 3));
+            a.add(positions_[indices_[i]]);
+            b.add(positions_[indices_[i + 1]]);
+            c.add(positions_[indices_[i + 2]]);
+            d.add(positions_[indices_[i + 3]]);
         }
-        const __m128i sum = _mm_add_epi64(_mm_add_epi64(a, b), _mm_add_epi64(c, d));
-        auto* q = reinterpret_cast<__m128i*>(out_.data());
-        for (std::size_t j = 0; j < out_.size() * 2; ++j)
-            _mm_store_si128(q + j, sum);
-        return static_cast<std::uint64_t>(_mm_cvtsi128_si64(sum));
-#else
-        std::uint64_t sum = 0;
-        for (const auto& block : in_)
-            for (const auto word : block.words)
-                sum += word;
-        for (auto& block : out_)
-            for (auto& word : block.words)
-                word = sum;
+        for (; i < n; ++i)
+            a.add(positions_[indices_[i]]);
+        a.add(b);
+        c.add(d);
+        a.add(c);
+        Eigen::Vector3f sum;
+        a.storeScaled(sum, 1.0f);
         return sum;
-#endif
     }
 
-    std::size_t bytes() const { return (in_.size() + out_.size()) * sizeof(Block); }
+    std::size_t gathers() const { return indices_.size(); }
 
 private:
-    struct alignas(32) Block {
-        std::uint64_t words[4];
-    };
-    std::vector<Block> in_;
-    std::vector<Block> out_;
+    std::vector<std::uint32_t> indices_;
+    std::vector<Eigen::Vector3f> positions_;
 };
 
 }  // namespace somod::bench
