@@ -7,8 +7,12 @@ target_include_directories(somod_bench_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR
 target_link_libraries(somod_bench_support PUBLIC somod::formats benchmark::benchmark
                       PRIVATE nlohmann_json::nlohmann_json somod::options)
 
+# The JSON peers: nlohmann::json, which formats/ uses, and simdjson (Debian's libsimdjson-dev 3.0,
+# whose CMake config names simdjson::simdjson), the parser users pick for speed.
+find_package(simdjson REQUIRED CONFIG)
 add_executable(bench_formats bench_formats.cpp)
-target_link_libraries(bench_formats PRIVATE somod_bench_support nlohmann_json::nlohmann_json somod::options)
+target_link_libraries(bench_formats PRIVATE somod_bench_support nlohmann_json::nlohmann_json simdjson::simdjson
+                      somod::options)
 
 add_executable(bench_runtime bench_runtime.cpp)
 target_link_libraries(bench_runtime PRIVATE somod_bench_support somod::runtime somod::options)
