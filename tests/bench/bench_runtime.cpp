@@ -11,6 +11,9 @@
 // side where it now stands), so that after the first frames every actor has one interaction
 // running in every frame: exactly N plan threads, which the benchmark checks. The requests are
 // made between frames, outside the timed region; Scene::step() is timed, one frame at a time.
+// The runtime's frames and the hand-written ones take turns, repetition by repetition, and a
+// third floor is physical: the bytes of state the behavior needs (the hand-written world's),
+// read once at the bandwidth measured in the same run.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -20,11 +23,14 @@
 #include <cstdio>
 #include <map>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "benchreport.h"
+#include "floors.h"
+#include "interleaved.h"
 #include "somod/formats/fileio.h"
 #include "somod/runtime/definition.h"
 #include "somod/runtime/kinematicactor.h"
@@ -875,40 +881,40 @@ std::size_t compare(const A& a, const B& b, double& largest)
     return differences;
 }
 
-// One measured world at a time (the largest takes a few hundred MB): made and warmed up by
-// the first repetition of its benchmark, stepped on by the next ones.
+// The two worlds of one size, both alive so that their frames can take turns (the largest
+// takes a few hundred MB each): made and warmed up by the first repetition, stepped on by the
+// next ones. The heap bytes each holds are measured around its making.
 struct Measured {
     std::size_t interactions = 0;
-    bool ours = false;
     std::unique_ptr<Layout> layout;
     std::unique_ptr<RuntimeWorld> runtime;
     std::unique_ptr<handmade::World> handwritten;
-    std::size_t fewestThreads = SIZE_MAX, mostThreads = 0;
-    std::size_t other = 0;
+    std::size_t runtimeBytes = 0, handwrittenBytes = 0;
 };
 
-Measured& measured(std::size_t interactions, bool ours, std::int64_t warmup)
+Measured& measured(std::size_t interactions, std::int64_t warmup)
 {
     static Measured current;
-    if (current.interactions == interactions && current.ours == ours)
+    if (current.interactions == interactions)
         return current;
     current = {};
+    templates();  // shared by every size, not part of a world
     current.interactions = interactions;
-    current.ours = ours;
     current.layout = std::make_unique<Layout>(interactions);
-    if (ours)
-        current.runtime = std::make_unique<RuntimeWorld>(*current.layout);
-    else
-        current.handwritten = std::make_unique<handmade::World>(*current.layout);
+    auto before = heapBytesInUse();
+    current.runtime = std::make_unique<RuntimeWorld>(*current.layout);
     for (std::int64_t f = 0; f < warmup; ++f) {
-        if (ours) {
-            current.runtime->prepare();
-            current.runtime->step();
-        } else {
-            current.handwritten->prepare();
-            current.handwritten->step();
-        }
+        current.runtime->prepare();
+        current.runtime->step();
     }
+    current.runtimeBytes = heapBytesInUse() - before;
+    before = heapBytesInUse();
+    current.handwritten = std::make_unique<handmade::World>(*current.layout);
+    for (std::int64_t f = 0; f < warmup; ++f) {
+        current.handwritten->prepare();
+        current.handwritten->step();
+    }
+    current.handwrittenBytes = heapBytesInUse() - before;
     return current;
 }
 
@@ -938,52 +944,53 @@ double cpuSeconds()
     return static_cast<double>(now.tv_sec) + static_cast<double>(now.tv_nsec) * 1e-9;
 }
 
-void add(bool ours, const Sizes& size, int repetitions, std::int64_t warmup)
+// Each iteration one frame of one world (the requests between frames untimed).
+template <typename World>
+void stepFrames(benchmark::State& state, World& world, const std::string& benchmarkName)
 {
-    benchmark::RegisterBenchmark(name(ours, size.interactions).c_str(), [ours, size, warmup](benchmark::State& state) {
-        auto& world = measured(size.interactions, ours, warmup);
-        for (auto _ : state) {
-            std::size_t threads = 0;
-            double start = 0, stop = 0;
-            if (ours) {
-                world.runtime->prepare();
-                threads = world.runtime->threads();
-                start = cpuSeconds();
-                world.runtime->step();
-                stop = cpuSeconds();
-            } else {
-                world.handwritten->prepare();
-                threads = world.handwritten->threads();
-                start = cpuSeconds();
-                world.handwritten->step();
-                stop = cpuSeconds();
-            }
-            state.SetIterationTime(stop - start);
-            world.fewestThreads = std::min(world.fewestThreads, threads);
-            world.mostThreads = std::max(world.mostThreads, threads);
-        }
-        state.counters["threads"] = static_cast<double>(world.fewestThreads);
-        threadRange()[name(ours, size.interactions)] = {world.fewestThreads, world.mostThreads};
-    })
-        ->UseManualTime()
-        ->Unit(benchmark::kMillisecond)
-        ->Iterations(size.frames)
-        ->Repetitions(repetitions)
-        ->ReportAggregatesOnly(true);
+    std::size_t fewest = SIZE_MAX, most = 0;
+    for (auto _ : state) {
+        world.prepare();
+        const std::size_t threads = world.threads();
+        const double start = cpuSeconds();
+        world.step();
+        state.SetIterationTime(cpuSeconds() - start);
+        fewest = std::min(fewest, threads);
+        most = std::max(most, threads);
+    }
+    auto& range = threadRange().try_emplace(benchmarkName, SIZE_MAX, 0).first->second;
+    range = {std::min(range.first, fewest), std::max(range.second, most)};
 }
 
-// Keeps the median of each benchmark's repetitions, by name (seconds per frame).
-class Collector : public benchmark::ConsoleReporter {
-public:
-    void ReportRuns(const std::vector<Run>& runs) override
-    {
-        for (const auto& run : runs)
-            if (run.run_type == Run::RT_Aggregate && run.aggregate_name == "median")
-                medians[run.run_name.function_name] = run.GetAdjustedRealTime() / 1e3;  // seconds per frame
-        ConsoleReporter::ReportRuns(runs);
-    }
-    std::map<std::string, double> medians;
-};
+// The runtime's frames, the hand-written floor's and the bandwidth floor's for one size, in turn:
+// runtime, floor, bandwidth, runtime, ... The bandwidth floor reads once the bytes of state the
+// behavior needs: the hand-written world's heap, whose arrays its frames walk. (The
+// runtime's own heap is no floor: it holds more than a frame touches.)
+Medians measureSize(const Sizes& size, int repetitions, std::int64_t warmup, std::size_t& runtimeBytes,
+                    std::size_t& handwrittenBytes)
+{
+    auto& world = measured(size.interactions, warmup);
+    runtimeBytes = world.runtimeBytes;
+    handwrittenBytes = world.handwrittenBytes;
+    StreamFloor stream(world.handwrittenBytes, 0);
+    const auto frames = [&size](benchmark::internal::Benchmark& b) { b.UseManualTime()->Iterations(size.frames); };
+    Interleaved runs(benchmark::kMillisecond);
+    const auto ours = name(true, size.interactions), floor = name(false, size.interactions);
+    runs.add(ours, [&world, ours](benchmark::State& state) { stepFrames(state, *world.runtime, ours); }, frames);
+    runs.add(floor, [&world, floor](benchmark::State& state) { stepFrames(state, *world.handwritten, floor); },
+             frames);
+    runs.add(
+        "bandwidth/" + std::to_string(size.interactions),
+        [&stream](benchmark::State& state) {
+            for (auto _ : state) {
+                const double start = cpuSeconds();
+                benchmark::DoNotOptimize(stream.run());
+                state.SetIterationTime(cpuSeconds() - start);
+            }
+        },
+        frames);
+    return runs.run(repetitions);
+}
 
 // Runs both versions of a small world side by side and compares what they did.
 bool checkFloor(std::size_t interactions, std::int64_t frames)
@@ -1026,26 +1033,40 @@ int main(int argc, char** argv)
     const int repetitions = quick ? 3 : 7;
     const std::vector<Sizes> sizes = quick ? std::vector<Sizes>{{1'000, 100}, {10'000, 20}, {100'000, 5}}
                                            : std::vector<Sizes>{{1'000, 500}, {10'000, 200}, {100'000, 50}};
+    std::vector<Comparison> results, bandwidth;
+    std::optional<double> largestFrameMs, largestFloorMs;
     for (const auto& size : sizes) {
-        add(true, size, repetitions, warmup);
-        add(false, size, repetitions, warmup);
-    }
-    Collector collector;
-    benchmark::RunSpecifiedBenchmarks(&collector);
-    benchmark::Shutdown();
-
-    auto& t = collector.medians;
-    std::vector<Comparison> results;
-    for (const auto& size : sizes) {
-        const double n = static_cast<double>(size.interactions);
-        char label[96];
-        std::snprintf(label, sizeof label, "cost per plan thread per frame, %s concurrent interactions",
-                      size.interactions == 1'000 ? "1,000" : size.interactions == 10'000 ? "10,000" : "100,000");
-        results.push_back({label, t[name(true, size.interactions)] / n * 1e9, t[name(false, size.interactions)] / n * 1e9,
+        std::size_t runtimeBytes = 0, handwrittenBytes = 0;
+        const Medians t = measureSize(size, repetitions, warmup, runtimeBytes, handwrittenBytes);
+        const auto n = static_cast<double>(size.interactions);
+        const std::string count = size.interactions == 1'000    ? "1,000"
+                                  : size.interactions == 10'000 ? "10,000"
+                                                                : "100,000";
+        // Medians are milliseconds per frame; ns per thread per frame is 1e6 / n of that.
+        const auto perThread = [&](const std::string& benchmarkName) { return t.per(benchmarkName, n / 1e6); };
+        results.push_back({"cost per plan thread per frame, " + count + " concurrent interactions",
+                           perThread(name(true, size.interactions)), perThread(name(false, size.interactions)),
                            "hand-written C++ state machine (same behavior, same frames)", "ns/thread/frame", 3.0});
+        const auto streamMs = t.at("bandwidth/" + std::to_string(size.interactions));
+        char floorName[160];
+        std::snprintf(floorName, sizeof floorName,
+                      "floor: the behavior's %.1f MB of state read once at %.1f GB/s (the runtime holds %.1f MB)",
+                      static_cast<double>(handwrittenBytes) / 1e6,
+                      streamMs ? static_cast<double>(handwrittenBytes) / (*streamMs * 1e6) : 0.0,
+                      static_cast<double>(runtimeBytes) / 1e6);
+        bandwidth.push_back({"frame vs its state's bytes at measured bandwidth, " + count + " concurrent interactions",
+                             perThread(name(true, size.interactions)),
+                             perThread("bandwidth/" + std::to_string(size.interactions)), floorName,
+                             "ns/thread/frame", std::nullopt});
+        if (size.interactions == 100'000) {
+            largestFrameMs = t.at(name(true, size.interactions));
+            largestFloorMs = t.at(name(false, size.interactions));
+        }
     }
-    results.push_back({"100,000 concurrent interactions, one frame", t[name(true, 100'000)] * 1e3, 5.0,
-                       "target 5 ms per frame", "ms", 1.0});
+    benchmark::Shutdown();
+    results.insert(results.end(), bandwidth.begin(), bandwidth.end());
+    results.push_back({"100,000 concurrent interactions, one frame", largestFrameMs, 5.0, "target 5 ms per frame",
+                       "ms", 1.0});
     bool constant = true;
     for (const auto& [benchmarkName, range] : threadRange()) {
         const auto n = std::stoul(benchmarkName.substr(benchmarkName.find('/') + 1));
@@ -1053,10 +1074,10 @@ int main(int argc, char** argv)
                     range.second);
         constant = constant && range.first == n && range.second == n;
     }
-    std::printf("floor, 100,000 concurrent interactions, one frame: %.3f ms\n", t[name(false, 100'000)] * 1e3);
+    if (largestFloorMs)
+        std::printf("floor, 100,000 concurrent interactions, one frame: %.3f ms\n", *largestFloorMs);
     if (!agree || !constant)
         std::printf("WARNING: %s\n", !agree ? "the floor and the runtime did not do the same"
                                              : "the number of concurrent interactions was not constant");
-    printReport("bench_runtime", results);
-    return 0;
+    return printReport("bench_runtime", results);
 }
