@@ -27,7 +27,7 @@ test_packages=(
   llvm lld                                         # the tools CMake takes beside clang (llvm-ar, ld.lld)
   libgtest-dev libgmock-dev libbenchmark-dev       # tests and benchmarks
   libopenmesh-dev                                  # the peer of bench_starvertex
-  liborocos-kdl-dev                                # the peer of bench_ik (KDL's LMA chain solver)
+  liborocos-kdl-dev                                # the peer of bench_ik (KDL's LMA and NR_JL chain solvers)
   libsimdjson-dev                                  # a peer of bench_formats (the JSON parser picked for speed)
   python3 python3-jsonschema apt                   # the JSON files against the schema; the package check (apt-cache)
   desktop-file-utils shared-mime-info              # the .desktop file validated, the MIME types read by Qt

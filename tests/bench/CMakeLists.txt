@@ -24,8 +24,9 @@ find_package(OpenMesh REQUIRED CONFIG)
 add_executable(bench_starvertex bench_starvertex.cpp openmeshpeer.cpp)
 target_link_libraries(bench_starvertex PRIVATE somod_bench_support OpenMeshCore somod::options)
 
-# The IK solver and push action against KDL's Levenberg-Marquardt chain solver (Debian's
-# liborocos-kdl-dev; its config names the library, its headers are under /usr/include/kdl).
+# The IK solver and push action against KDL's Levenberg-Marquardt and joint-limited Newton-Raphson
+# chain solvers (Debian's liborocos-kdl-dev; its config names the library, its headers are under
+# /usr/include/kdl).
 find_package(orocos_kdl REQUIRED CONFIG)
 add_executable(bench_ik bench_ik.cpp)
 target_link_libraries(bench_ik PRIVATE somod_bench_support somod::runtime ${orocos_kdl_LIBRARIES} somod::options)
