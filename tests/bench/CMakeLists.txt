@@ -2,13 +2,17 @@
 # in one run and prints the ratios; --quick runs in under a minute.
 find_package(benchmark REQUIRED)
 
-add_library(somod_bench_support STATIC benchreport.cpp generate.cpp)
+add_library(somod_bench_support STATIC benchreport.cpp floors.cpp generate.cpp interleaved.cpp)
 target_include_directories(somod_bench_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(somod_bench_support PUBLIC somod::formats benchmark::benchmark
                       PRIVATE nlohmann_json::nlohmann_json somod::options)
 
+# The JSON peers: nlohmann::json, which formats/ uses, and simdjson (Debian's libsimdjson-dev 3.0,
+# whose CMake config names simdjson::simdjson), the parser users pick for speed.
+find_package(simdjson REQUIRED CONFIG)
 add_executable(bench_formats bench_formats.cpp)
-target_link_libraries(bench_formats PRIVATE somod_bench_support nlohmann_json::nlohmann_json somod::options)
+target_link_libraries(bench_formats PRIVATE somod_bench_support nlohmann_json::nlohmann_json simdjson::simdjson
+                      somod::options)
 
 add_executable(bench_runtime bench_runtime.cpp)
 target_link_libraries(bench_runtime PRIVATE somod_bench_support somod::runtime somod::options)
@@ -20,8 +24,9 @@ find_package(OpenMesh REQUIRED CONFIG)
 add_executable(bench_starvertex bench_starvertex.cpp openmeshpeer.cpp)
 target_link_libraries(bench_starvertex PRIVATE somod_bench_support OpenMeshCore somod::options)
 
-# The IK solver and push action against KDL's Levenberg-Marquardt chain solver (Debian's
-# liborocos-kdl-dev; its config names the library, its headers are under /usr/include/kdl).
+# The IK solver and push action against KDL's Levenberg-Marquardt and joint-limited Newton-Raphson
+# chain solvers (Debian's liborocos-kdl-dev; its config names the library, its headers are under
+# /usr/include/kdl).
 find_package(orocos_kdl REQUIRED CONFIG)
 add_executable(bench_ik bench_ik.cpp)
 target_link_libraries(bench_ik PRIVATE somod_bench_support somod::runtime ${orocos_kdl_LIBRARIES} somod::options)
@@ -33,3 +38,6 @@ if(SOMOD_BUILD_GUI)
   target_link_libraries(bench_view PRIVATE somod_bench_support somod_editor Qt6::3DLogic somod::options)
   target_compile_definitions(bench_view PRIVATE SOMOD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
+
+# The summary line every benchmark prints: what is met, what did not run, the exit code.
+somod_test(benchreport_tests unit benchreport_test.cpp LIBS somod_bench_support nlohmann_json::nlohmann_json)
