@@ -24,6 +24,7 @@ somod_test(common_tests unit
   common/nametable_test.cpp
   common/numbers_test.cpp
   common/references_test.cpp
+  common/subject_test.cpp
   common/validator_test.cpp
   LIBS somod::formats)
 

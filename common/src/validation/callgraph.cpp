@@ -206,6 +206,7 @@ void CallGraph::checkLoopsWithinOneFrame()
                         }
                     const auto& name = behaviors_[start].name;
                     context_.error(site ? site->location : behaviors_[start].location,
+                                   site ? context_.subject(start, *site) : subject(FeatureKind::Behavior, start),
                                    component.size() == 1
                                        ? "behavior " + inQuotes(name) +
                                              " calls itself with no long instruction before the call: it would "
@@ -289,13 +290,18 @@ void CallGraph::checkUsersOfObjectControl()
                     }
             }
             const auto* user = userInstruction_[at];
-            context_.error(call.site->location,
-                           "object control behavior " + inQuotes(behaviors_[b].name) + " calls " +
-                               inQuotes(behaviors_[call.callee].name) + ", which " +
-                               (at == call.callee ? "uses " : "leads to " + inQuotes(behaviors_[at].name) + ", which uses ") +
-                               (user ? user->name + " (line " + std::to_string(user->location.line) + ")"
-                                     : std::string("a user instruction")) +
-                               ": object control behaviors run without a user");
+            Message message("object control behavior " + inQuotes(behaviors_[b].name) + " calls " +
+                            inQuotes(behaviors_[call.callee].name) + ", which " +
+                            (at == call.callee ? "uses "
+                                               : "leads to " + inQuotes(behaviors_[at].name) + ", which uses "));
+            if (user) {
+                message += user->name + " (";
+                message.cite(context_.subject(at, *user), lineText(user->location)) += ")";
+            } else {
+                message += "a user instruction";
+            }
+            message += ": object control behaviors run without a user";
+            context_.error(call.site->location, context_.subject(b, *call.site), std::move(message));
             break;
         }
     }

@@ -18,6 +18,42 @@ inline std::string inQuotes(std::string_view text)
     return "'" + std::string(text) + "'";
 }
 
+// A message for the sink; one that cites another element also says which element that is,
+// and where the text cites it ("on line 12"), so that the modeler can name it there instead.
+struct Message {
+    // Implicit: any text is a message that cites nothing.
+    Message(std::string words) : text(std::move(words)) {}
+    Message(const char* words) : text(words) {}
+
+    Message& operator+=(std::string_view more)
+    {
+        text += more;
+        return *this;
+    }
+    // Appends `phrase`, the text that cites `element`.
+    Message& cite(Subject element, std::string_view phrase)
+    {
+        related = element;
+        citation = {text.size(), phrase.size()};
+        text += phrase;
+        return *this;
+    }
+
+    std::string text;
+    Subject related;
+    Citation citation;
+};
+
+inline std::string lineText(SourceLocation where)
+{
+    return "line " + std::to_string(where.line);
+}
+
+inline Subject subject(FeatureKind kind, std::size_t index)
+{
+    return {kind, static_cast<int>(index)};
+}
+
 // What the checks share: the object, its names, where diagnostics go, and which names the
 // plans use (for the warnings about unused features).
 struct Context {
@@ -44,8 +80,26 @@ struct Context {
     std::array<std::vector<char>, featureKindCount> used;
     std::array<std::unordered_set<std::string_view>, featureKindCount> usedIndexed;
 
-    void error(SourceLocation where, std::string message) { sink.error(where, std::move(message)); }
-    void warning(SourceLocation where, std::string message) { sink.warning(where, std::move(message)); }
+    // Every diagnostic of the validator says what it is about.
+    void error(SourceLocation where, const Subject& about, Message message)
+    {
+        add(Severity::Error, where, about, std::move(message));
+    }
+    void warning(SourceLocation where, const Subject& about, Message message)
+    {
+        add(Severity::Warning, where, about, std::move(message));
+    }
+    void add(Severity severity, SourceLocation where, const Subject& about, Message message)
+    {
+        sink.add({severity, sink.file(), where, std::move(message.text), about, message.related, message.citation});
+    }
+    // Instruction `instruction` of behavior `behavior`'s plan (and one of its arguments).
+    Subject subject(std::size_t behavior, const Instruction& instruction, int argument = -1) const
+    {
+        const auto& plan = object.behaviors[behavior].plan;
+        return {FeatureKind::Behavior, static_cast<int>(behavior), static_cast<int>(&instruction - plan.data()),
+                argument};
+    }
     // Marks the features of `kind` named `name` as used; returns whether there is one.
     bool use(FeatureKind kind, std::string_view name, bool indexed)
     {

@@ -43,14 +43,14 @@ std::string countText(std::size_t count, std::string_view word)
 
 // An If block being read: where it opened, and whether its Else has been seen.
 struct OpenBlock {
-    SourceLocation location;
+    const Instruction* opener;
     bool seenElse = false;
 };
 
 class PlanChecker {
 public:
     PlanChecker(Context& context, std::size_t index)
-        : context_(context), behavior_(context.object.behaviors[index]) {}
+        : context_(context), index_(index), behavior_(context.object.behaviors[index]) {}
 
     void check();
 
@@ -62,9 +62,15 @@ private:
                    bool indexed);
     void flow(const Instruction& instruction, Op op);
     void markUsed(const Instruction& instruction, const InstructionSpec* likely);
+    Subject about(const Instruction& instruction, int argument = -1) const
+    {
+        return context_.subject(index_, instruction, argument);
+    }
 
     Context& context_;
+    std::size_t index_;
     const Behavior& behavior_;
+    int argument_ = -1;  // the one argument() is checking, for reference()
     std::vector<const Instruction*> userInstructions_;
     std::vector<OpenBlock> blocks_;
     const Instruction* pendingIndex_ = nullptr;
@@ -75,7 +81,8 @@ private:
 void PlanChecker::check()
 {
     if (behavior_.plan.empty())
-        context_.warning(behavior_.location, "behavior " + inQuotes(behavior_.name) + " has no instructions");
+        context_.warning(behavior_.location, subject(FeatureKind::Behavior, index_),
+                         "behavior " + inQuotes(behavior_.name) + " has no instructions");
     const auto& catalog = Catalog::instance();
     for (const auto& instruction : behavior_.plan) {
         if (context_.stopped())
@@ -91,18 +98,20 @@ void PlanChecker::check()
     context_.types.push_back(type);
     if (type == BehaviorType::ObjectControl)
         for (const auto* user : userInstructions_)
-            context_.error(user->location, "object control behavior " + inQuotes(behavior_.name) + " cannot use " +
-                                               user->name + ": object control behaviors run without a user");
+            context_.error(user->location, about(*user),
+                           "object control behavior " + inQuotes(behavior_.name) + " cannot use " + user->name +
+                               ": object control behaviors run without a user");
     for (const auto& block : blocks_)
-        context_.error(block.location, "this If has no EndIf before the end of behavior " + inQuotes(behavior_.name));
+        context_.error(block.opener->location, about(*block.opener),
+                       "this If has no EndIf before the end of behavior " + inQuotes(behavior_.name));
     if (pendingIndex_)
-        context_.warning(pendingIndex_->location,
+        context_.warning(pendingIndex_->location, about(*pendingIndex_),
                          "UseIndex affects nothing: no indexed instruction follows it in behavior " +
                              inQuotes(behavior_.name));
     if (firstPrivate_ && firstObjectControl_)
-        context_.error(firstObjectControl_->location,
-                       "behavior " + inQuotes(behavior_.name) + " is marked both Private (line " +
-                           std::to_string(firstPrivate_->location.line) +
+        context_.error(firstObjectControl_->location, about(*firstObjectControl_),
+                       Message("behavior " + inQuotes(behavior_.name) + " is marked both Private (")
+                               .cite(about(*firstPrivate_), lineText(firstPrivate_->location)) +=
                            ") and ObjectControl; a behavior has one type");
 }
 
@@ -121,7 +130,7 @@ void PlanChecker::instruction(const Instruction& instruction, const InstructionS
         }
         if (close)
             message += "; did you mean " + std::string(close->name) + "?";
-        context_.error(instruction.location, message);
+        context_.error(instruction.location, about(instruction), message);
         markUsed(instruction, close);
         return;
     }
@@ -129,9 +138,10 @@ void PlanChecker::instruction(const Instruction& instruction, const InstructionS
     if (op == Op::Private || op == Op::ObjectControl) {
         auto& first = op == Op::Private ? firstPrivate_ : firstObjectControl_;
         if (first)
-            context_.warning(instruction.location, "behavior " + inQuotes(behavior_.name) + " is already marked " +
-                                                       std::string(spec->name) + " on line " +
-                                                       std::to_string(first->location.line));
+            context_.warning(instruction.location, about(instruction),
+                             Message("behavior " + inQuotes(behavior_.name) + " is already marked " +
+                                     std::string(spec->name) + " on ")
+                                 .cite(about(*first), lineText(first->location)));
         else
             first = &instruction;
     }
@@ -141,9 +151,10 @@ void PlanChecker::instruction(const Instruction& instruction, const InstructionS
     bool indexed = false;
     if (op == Op::UseIndex) {
         if (pendingIndex_)
-            context_.warning(pendingIndex_->location, "this UseIndex is replaced by the one on line " +
-                                                          std::to_string(instruction.location.line) +
-                                                          " before any instruction uses it");
+            context_.warning(pendingIndex_->location, about(*pendingIndex_),
+                             Message("this UseIndex is replaced by the one on ")
+                                     .cite(about(instruction), lineText(instruction.location)) +=
+                                 " before any instruction uses it");
         pendingIndex_ = &instruction;
     } else if (spec->indexed) {
         indexed = pendingIndex_ != nullptr;
@@ -165,6 +176,7 @@ bool PlanChecker::arity(const Instruction& instruction, const InstructionSpec& s
     if (count > spec.maxArity()) {
         const auto& extra = instruction.args[spec.maxArity()];
         context_.error(extra.location.known() ? extra.location : instruction.location,
+                       about(instruction, static_cast<int>(spec.maxArity())),
                        "unexpected " + inQuotes(extra.text) + ": " + std::string(spec.name) +
                            (spec.maxArity() == 0 ? " takes no parameters"
                                                  : " takes " + countText(spec.maxArity(), "parameter") + " (" +
@@ -176,8 +188,9 @@ bool PlanChecker::arity(const Instruction& instruction, const InstructionSpec& s
                                        ? countText(spec.minArity(), "parameter")
                                        : std::to_string(spec.minArity()) + " to " + std::to_string(spec.maxArity()) +
                                              " parameters";
-        context_.error(instruction.location, std::string(spec.name) + " needs " + needed + " (" +
-                                                 parameterList(spec) + "); found " + std::to_string(count));
+        context_.error(instruction.location, about(instruction),
+                       std::string(spec.name) + " needs " + needed + " (" + parameterList(spec) + "); found " +
+                           std::to_string(count));
         return false;
     }
     return true;
@@ -186,16 +199,19 @@ bool PlanChecker::arity(const Instruction& instruction, const InstructionSpec& s
 void PlanChecker::argument(const Instruction& instruction, const ParamSpec& param, const Argument& arg, bool indexed)
 {
     const auto where = arg.location.known() ? arg.location : instruction.location;
+    argument_ = static_cast<int>(&arg - instruction.args.data());
     switch (param.kind) {
     case ParamKind::Value:
         if (!parseNumber(arg.text).ok())
-            context_.error(where, instruction.name + " needs a number for " + std::string(param.name) + ", found " +
-                                      inQuotes(arg.text));
+            context_.error(where, about(instruction, argument_),
+                           instruction.name + " needs a number for " + std::string(param.name) + ", found " +
+                               inQuotes(arg.text));
         return;
     case ParamKind::Hand:
         if (arg.text != leftHandName && arg.text != rightHandName)
-            context_.error(where, inQuotes(arg.text) + " is not a hand; " + instruction.name + " takes " +
-                                      std::string(leftHandName) + " or " + std::string(rightHandName));
+            context_.error(where, about(instruction, argument_),
+                           inQuotes(arg.text) + " is not a hand; " + instruction.name + " takes " +
+                               std::string(leftHandName) + " or " + std::string(rightHandName));
         return;
     case ParamKind::Text:
         return;
@@ -208,8 +224,9 @@ void PlanChecker::argument(const Instruction& instruction, const ParamSpec& para
             const SourceLocation at{where.line,
                                     where.column + static_cast<std::uint32_t>(codePointCount(list.substr(0, start)))};
             if (name.empty())
-                context_.error(at, "the position list " + inQuotes(list) + " of " + instruction.name +
-                                       " has an empty name");
+                context_.error(at, about(instruction, argument_),
+                               "the position list " + inQuotes(list) + " of " + instruction.name +
+                                   " has an empty name");
             else
                 reference(instruction, FeatureKind::Position, name, at, indexed);
             start = comma + 1;
@@ -230,7 +247,7 @@ void PlanChecker::reference(const Instruction& instruction, FeatureKind kind, st
     std::string message = instruction.name + " names no " + std::string(toString(kind)) + " " + inQuotes(name);
     if (kind == FeatureKind::Variable && parseNumber(name).ok())
         message += " (its parameters are variable names; use a variable that holds " + std::string(name) + ")";
-    context_.error(where, message);
+    context_.error(where, about(instruction, argument_), message);
 }
 
 // An instruction with an error still names features: they are not unused, only misused.
@@ -260,26 +277,32 @@ void PlanChecker::markUsed(const Instruction& instruction, const InstructionSpec
 // If, ElseIf, Else and EndIf must nest like the blocks of a program.
 void PlanChecker::flow(const Instruction& instruction, Op op)
 {
-    const auto opened = [&] { return std::to_string(blocks_.back().location.line); };
+    // A message that cites the If of the innermost block.
+    const auto opened = [&](std::string text) {
+        const auto& opener = *blocks_.back().opener;
+        Message message(std::move(text));
+        message.cite(about(opener), lineText(opener.location));
+        return message;
+    };
     switch (op) {
-    case Op::If: blocks_.push_back({instruction.location, false}); return;
+    case Op::If: blocks_.push_back({&instruction, false}); return;
     case Op::ElseIf:
         if (blocks_.empty())
-            context_.error(instruction.location, "ElseIf without an If before it");
+            context_.error(instruction.location, about(instruction), "ElseIf without an If before it");
         else if (blocks_.back().seenElse)
-            context_.error(instruction.location, "ElseIf after the Else of the If on line " + opened());
+            context_.error(instruction.location, about(instruction), opened("ElseIf after the Else of the If on "));
         return;
     case Op::Else:
         if (blocks_.empty())
-            context_.error(instruction.location, "Else without an If before it");
+            context_.error(instruction.location, about(instruction), "Else without an If before it");
         else if (blocks_.back().seenElse)
-            context_.error(instruction.location, "a second Else for the If on line " + opened());
+            context_.error(instruction.location, about(instruction), opened("a second Else for the If on "));
         else
             blocks_.back().seenElse = true;
         return;
     case Op::EndIf:
         if (blocks_.empty())
-            context_.error(instruction.location, "EndIf without an If before it");
+            context_.error(instruction.location, about(instruction), "EndIf without an If before it");
         else
             blocks_.pop_back();
         return;

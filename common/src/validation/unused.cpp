@@ -32,7 +32,8 @@ void warnUnused(Context& context, const std::vector<Feature>& features, FeatureK
     for (std::size_t i = 0; i < features.size(); ++i) {
         const auto& feature = features[i];
         if (!isUsed(context, kind, i, feature.name) && context.names.findAll(kind, feature.name).front() == i)
-            context.warning(feature.location, std::string(toString(kind)) + " " + inQuotes(feature.name) + " " + why);
+            context.warning(feature.location, subject(kind, i),
+                            std::string(toString(kind)) + " " + inQuotes(feature.name) + " " + why);
     }
 }
 
@@ -54,8 +55,8 @@ void checkUnused(Context& context)
         const auto& behavior = o.behaviors[i];
         if (context.types[i] == BehaviorType::Private && !isUsed(context, FeatureKind::Behavior, i, behavior.name) &&
             context.names.findAll(FeatureKind::Behavior, behavior.name).front() == i)
-            context.warning(behavior.location, "private behavior " + inQuotes(behavior.name) +
-                                                   " is never called: no DoBh names it");
+            context.warning(behavior.location, subject(FeatureKind::Behavior, i),
+                            "private behavior " + inQuotes(behavior.name) + " is never called: no DoBh names it");
     }
 }
 

@@ -14,7 +14,7 @@ void checkFeatureNames(Context& context, const std::vector<Feature>& features, F
     for (std::size_t i = 0; i < features.size(); ++i) {
         const auto& feature = features[i];
         if (const auto problem = nameProblem(feature.name); !problem.empty()) {
-            context.error(feature.location,
+            context.error(feature.location, subject(kind, i),
                           std::string(toString(kind)) + " name " + inQuotes(feature.name) + " " + std::string(problem));
             continue;
         }
@@ -22,10 +22,12 @@ void checkFeatureNames(Context& context, const std::vector<Feature>& features, F
             continue;
         const auto first = context.names.findAll(kind, feature.name).front();
         if (first != i) {
-            const auto line = features[first].location.line;
-            context.error(feature.location, "duplicate " + std::string(toString(kind)) + " name " +
-                                                inQuotes(feature.name) +
-                                                (line ? "; the first is on line " + std::to_string(line) : std::string()));
+            Message message("duplicate " + std::string(toString(kind)) + " name " + inQuotes(feature.name));
+            const auto where = features[first].location;
+            if (where.known())
+                message += "; the first is ";
+            message.cite(subject(kind, first), where.known() ? "on " + lineText(where) : std::string());
+            context.error(feature.location, subject(kind, i), std::move(message));
         }
     }
 }

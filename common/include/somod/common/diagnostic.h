@@ -6,17 +6,31 @@
 #include <vector>
 
 #include "somod/common/sourcelocation.h"
+#include "somod/common/subject.h"
 
 namespace somod {
 
 enum class Severity { Warning, Error };
 
+// Where a message cites its related element ("the first is on line 12"): the characters
+// [offset, offset + length) of the message. A program that names elements instead of lines
+// puts the name there; length 0 cites nothing.
+struct Citation {
+    std::size_t offset = 0;
+    std::size_t length = 0;
+};
+
 // One problem found in a file, printed as FILE:LINE:COLUMN: error|warning: MESSAGE.
+// The validator also says which element it is about and, when the message cites another
+// place, which element that is; readers of files leave both unknown.
 struct Diagnostic {
     Severity severity = Severity::Error;
     std::string file;
     SourceLocation location;
     std::string message;
+    Subject subject;
+    Subject related;
+    Citation citation;
 
     // The one-line form. A diagnostic about the whole file (no location) points at 1:1.
     std::string toString() const;

@@ -5,6 +5,7 @@
 #include <string_view>
 #include <vector>
 
+#include "somod/common/featurekind.h"
 #include "somod/common/matrix.h"
 #include "somod/common/sourcelocation.h"
 
@@ -214,11 +215,6 @@ struct SmartObject {
     std::vector<UnknownSection> unknownSections;
     friend bool operator==(const SmartObject&, const SmartObject&) = default;
 };
-
-// The kinds of named things an instruction or feature may refer to.
-enum class FeatureKind { Part, Action, Command, Position, Gesture, Variable, Behavior, StateMachine };
-inline constexpr int featureKindCount = 8;
-std::string_view toString(FeatureKind kind);  // "part", "action", ...
 
 std::string_view toString(Hand hand);  // "left", "right"
 
