@@ -2,7 +2,6 @@
 
 #include <QTreeWidget>
 
-
 #include "document.h"
 
 namespace somod::editor {
@@ -16,15 +15,12 @@ public:
     void setDocument(Document* document);
 
 signals:
-    void activated(const somod::editor::FeatureAddress& address);
+    void activated(const somod::Subject& subject);
 
 private:
     void refresh();
 
     Document* document_ = nullptr;
 };
-
-// "behavior 'open_1', instruction 4" for a diagnostic's address.
-QString describe(const SmartObject& object, const FeatureAddress& address);
 
 }  // namespace somod::editor

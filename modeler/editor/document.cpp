@@ -3,9 +3,10 @@
 #include <QFileInfo>
 #include <QSaveFile>
 #include <QTimer>
-#include <regex>
+#include <algorithm>
+#include <tuple>
 
-#include "diagnosticspanel.h"
+#include "edits.h"
 
 #include "somod/common/validator.h"
 #include "somod/formats/fileio.h"
@@ -14,72 +15,16 @@
 namespace somod::editor {
 namespace {
 
-// The validator reports places as file lines. To know which element each diagnostic is
-// about, validation runs on a copy whose locations are stamped: each element gets its own
-// line, and an argument's column says which argument it is.
-constexpr std::uint32_t argumentColumns = 1000;
-
-class Stamper {
-public:
-    SourceLocation stamp(const FeatureAddress& address)
-    {
-        addresses_.push_back(address);
-        return {static_cast<std::uint32_t>(addresses_.size()), 1};
-    }
-    std::vector<FeatureAddress> take() { return std::move(addresses_); }
-
-private:
-    std::vector<FeatureAddress> addresses_;
-};
-
-template <FeatureKind Kind>
-void stampFeatures(SmartObject& object, Stamper& stamper)
+// A message that cites another element by its line ("the first is on line 12") names the
+// element instead: lines say little in the editor, where nothing needs to have one.
+void nameCitedElement(Diagnostic& diagnostic, const SmartObject& object)
 {
-    auto& list = featureList<Kind>(object);
-    for (std::size_t i = 0; i < list.size(); ++i) {
-        auto& feature = list[i];
-        const auto here = stamper.stamp({false, Kind, static_cast<int>(i), -1, -1});
-        feature.location = here;
-        if constexpr (Kind == FeatureKind::Part) {
-            feature.fileLocation = feature.parentLocation = feature.matrixLocation = here;
-        } else if constexpr (Kind == FeatureKind::Action) {
-            feature.dataLocation = here;
-        } else if constexpr (Kind == FeatureKind::Command) {
-            feature.actionLocation = feature.partLocation = feature.incLocation = here;
-        } else if constexpr (Kind == FeatureKind::Gesture) {
-            feature.handShapeLocation = feature.algorithmLocation = feature.partLocation = here;
-        } else if constexpr (Kind == FeatureKind::Behavior) {
-            for (std::size_t n = 0; n < feature.plan.size(); ++n) {
-                auto& instruction = feature.plan[n];
-                instruction.location = stamper.stamp({false, Kind, static_cast<int>(i), static_cast<int>(n), -1});
-                for (std::size_t a = 0; a < instruction.args.size(); ++a)
-                    instruction.args[a].location = {instruction.location.line,
-                                                    static_cast<std::uint32_t>((a + 1) * argumentColumns)};
-            }
-        } else if constexpr (Kind == FeatureKind::StateMachine) {
-            for (auto& state : feature.states)
-                state.location = here;
-            for (auto& transition : feature.transitions)
-                transition.location = here;
-        }
-    }
-}
-
-// Messages that cite another place ("the first is on line 12") cite a stamp: name the
-// element instead.
-std::string unstamp(const std::string& message, const std::vector<FeatureAddress>& table, const SmartObject& object)
-{
-    static const std::regex line(R"(\bline (\d+))");
-    std::string out;
-    auto begin = message.cbegin();
-    for (std::sregex_iterator it(message.begin(), message.end(), line), end; it != end; ++it) {
-        const auto stamp = std::stoul((*it)[1].str());
-        out.append(begin, (*it)[0].first);
-        out += stamp >= 1 && stamp <= table.size() ? describe(object, table[stamp - 1]).toStdString() : it->str();
-        begin = (*it)[0].second;
-    }
-    out.append(begin, message.cend());
-    return out;
+    auto& citation = diagnostic.citation;
+    if (citation.length == 0 || citation.offset + citation.length > diagnostic.message.size())
+        return;
+    const auto name = describe(object, diagnostic.related).toStdString();
+    diagnostic.message.replace(citation.offset, citation.length, name);
+    citation.length = name.size();
 }
 
 }  // namespace
@@ -117,37 +62,29 @@ void Document::notify(const ChangeEvent& event)
 void Document::revalidate()
 {
     validationPending_ = false;
-    SmartObject stamped = object_;
-    Stamper stamper;
-    stamped.description.nameLocation = stamped.description.intentLocation = stamper.stamp({true});
-    for (auto& text : stamped.description.texts)
-        text.location = stamped.description.nameLocation;
-    for (const auto kind : allFeatureKinds)
-        withKind(kind, [&](auto k) { stampFeatures<decltype(k)::value>(stamped, stamper); });
     ValidationOptions options;
     if (!fileName_.isEmpty())
         options.objectFolder = QFileInfo(fileName_).absolutePath().toStdString();
-    diagnostics_ = validate(stamped, QFileInfo(fileName_).fileName().toStdString(), options);
-    const auto table = stamper.take();
-    addresses_.clear();
-    for (auto& diagnostic : diagnostics_) {
-        diagnostic.message = unstamp(diagnostic.message, table, object_);
-        const auto line = diagnostic.location.line;
-        FeatureAddress address = line >= 1 && line <= table.size() ? table[line - 1] : FeatureAddress{true};
-        if (address.instruction >= 0 && diagnostic.location.column >= argumentColumns)
-            address.argument = static_cast<int>(diagnostic.location.column / argumentColumns) - 1;
-        addresses_.push_back(address);
-    }
+    diagnostics_ = validate(object_, QFileInfo(fileName_).fileName().toStdString(), options);
+    // In the order of the lists, not of the file: features made here have no line.
+    std::stable_sort(diagnostics_.begin(), diagnostics_.end(), [](const Diagnostic& a, const Diagnostic& b) {
+        const auto key = [](const Subject& s) {
+            return std::tuple(s.known(), s.kind, s.index, s.instruction, s.argument);
+        };
+        return key(a.subject) < key(b.subject);
+    });
+    for (auto& diagnostic : diagnostics_)
+        nameCitedElement(diagnostic, object_);
     emit diagnosticsChanged();
 }
 
 std::vector<const Diagnostic*> Document::diagnosticsAbout(FeatureKind kind, int index, int instruction) const
 {
     std::vector<const Diagnostic*> found;
-    for (std::size_t i = 0; i < diagnostics_.size(); ++i) {
-        const auto& a = addresses_[i];
-        if (!a.description && a.kind == kind && a.index == index && (instruction < 0 || a.instruction == instruction))
-            found.push_back(&diagnostics_[i]);
+    for (const auto& diagnostic : diagnostics_) {
+        const auto& a = diagnostic.subject;
+        if (a.known() && a.kind == kind && a.index == index && (instruction < 0 || a.instruction == instruction))
+            found.push_back(&diagnostic);
     }
     return found;
 }

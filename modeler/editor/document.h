@@ -13,15 +13,6 @@
 
 namespace somod::editor {
 
-// Which element of the object a diagnostic is about, so that a click can select it.
-struct FeatureAddress {
-    bool description = false;
-    FeatureKind kind = FeatureKind::Part;
-    int index = -1;        // -1: the object as a whole
-    int instruction = -1;  // in a behavior's plan
-    int argument = -1;
-};
-
 // An open smart object (Tiled's Document): the model, its file, its undo stack, and the
 // diagnostics of the validator, kept up to date. Every edit is a QUndoCommand on the stack
 // (undocommands.h); views listen to changed() and update what it names.
@@ -36,9 +27,9 @@ public:
     void setFileName(const QString& fileName);
     bool isModified() const { return !undoStack_.isClean(); }
 
-    // The validator's diagnostics of the object as it is now, and what each is about.
+    // The validator's diagnostics of the object as it is now; each says what it is about
+    // (Diagnostic::subject), and a message that cites another element names it.
     const std::vector<Diagnostic>& diagnostics() const { return diagnostics_; }
-    const std::vector<FeatureAddress>& addresses() const { return addresses_; }
     bool hasErrors() const;
     // The diagnostics about one feature (for marking it in lists), or one instruction.
     std::vector<const Diagnostic*> diagnosticsAbout(FeatureKind kind, int index, int instruction = -1) const;
@@ -75,7 +66,6 @@ private:
     QString fileName_;
     QUndoStack undoStack_;
     std::vector<Diagnostic> diagnostics_;
-    std::vector<FeatureAddress> addresses_;
     bool validationPending_ = false;
 };
 

@@ -63,6 +63,20 @@ QString kindName(FeatureKind kind, bool plural)
     return {};
 }
 
+QString describe(const SmartObject& object, const Subject& subject)
+{
+    if (!subject.known())
+        return tr("the object");
+    const auto index = static_cast<std::size_t>(subject.index);
+    if (index >= featureCount(object, subject.kind))
+        return kindName(subject.kind).toLower();
+    QString text = QString("%1 '%2'").arg(kindName(subject.kind).toLower(),
+                                          QString::fromStdString(featureName(object, subject.kind, index)));
+    if (subject.instruction >= 0)
+        text += tr(", instruction %1").arg(subject.instruction + 1);
+    return text;
+}
+
 std::string uniqueName(const SmartObject& object, FeatureKind kind, const std::string& base)
 {
     const auto taken = [&](const std::string& name) {

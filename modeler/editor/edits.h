@@ -12,6 +12,8 @@ namespace somod::editor {
 
 // "Parts", "Part": the name of a kind of feature, translated.
 QString kindName(FeatureKind kind, bool plural = false);
+// "behavior 'open_1', instruction 4": the element a diagnostic is about, or cites.
+QString describe(const SmartObject& object, const Subject& subject);
 
 // A name no feature of `kind` has yet: `base`, else base_2, base_3, ...
 std::string uniqueName(const SmartObject& object, FeatureKind kind, const std::string& base);

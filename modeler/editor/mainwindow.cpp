@@ -223,13 +223,13 @@ void MainWindow::createDocks()
     diagnosticsDock->setWidget(diagnostics_);
     addDockWidget(Qt::BottomDockWidgetArea, diagnosticsDock);
     connect(diagnostics_, &DiagnosticsPanel::activated, this,
-            [this](const FeatureAddress& address) {
-                if (address.description || address.index < 0)
-                    select(address.description ? FeatureKind::Part : address.kind, -1);
-                else
-                    select(address.kind, address.index, address.instruction);
-                if (address.description)
+            [this](const Subject& subject) {
+                if (subject.known()) {
+                    select(subject.kind, subject.index, subject.instruction);
+                } else {  // about the object as a whole: its description
+                    select(FeatureKind::Part, -1);
                     kinds_->setCurrentRow(descriptionRow);
+                }
             });
 
     undoView_ = new QUndoView;

@@ -16,6 +16,7 @@
 
 #include "diagnosticspanel.h"
 #include "edits.h"
+#include "editors/behavioreditor.h"
 #include "guitest.h"
 #include "mainwindow.h"
 #include "recovery.h"
@@ -54,6 +55,59 @@ private slots:
         QCOMPARE(panel->topLevelItemCount(), 1);
         QCOMPARE(panel->topLevelItem(0)->text(0), QString("position 'pos_desk'"));
         somod::guitest::screenshot(window_.get(), "mainwindow-desk");
+    }
+
+    // The desk with two faults: a second behavior named open_2, and a DoCmd that names no command.
+    void activatingADiagnosticSelectsItsElement()
+    {
+        QFile desk(sourcePath("templates/desk/desk.so"));
+        QVERIFY(desk.open(QIODevice::ReadOnly));
+        auto text = desk.readAll();
+        QVERIFY(text.contains("BEHAVIOR close_3") && text.contains("DoCmd         open_1"));
+        text.replace("BEHAVIOR close_3", "BEHAVIOR open_2").replace("DoCmd         open_1", "DoCmd         open_4");
+        const auto path = folder_.path() + "/desk.so";
+        QFile broken(path);
+        QVERIFY(broken.open(QIODevice::WriteOnly) && broken.write(text) == text.size());
+        broken.close();
+        QVERIFY(window_->openFile(path));
+        const auto& behaviors = window_->document()->object().behaviors;
+        QCOMPARE(behaviors[6].name, std::string("open_2"));
+        QCOMPARE(behaviors[9].name, std::string("open_2"));
+        QCOMPARE(behaviors[4].name, std::string("open_1"));
+        QCOMPARE(behaviors[4].plan[5].name, std::string("DoCmd"));
+
+        auto* panel = window_->diagnosticsPanel();
+        const auto row = [panel](const QString& start) -> QTreeWidgetItem* {
+            for (int i = 0; i < panel->topLevelItemCount(); ++i)
+                if (panel->topLevelItem(i)->text(1).startsWith(start))
+                    return panel->topLevelItem(i);
+            return nullptr;
+        };
+        // A click makes the row current, Return activates it.
+        const auto activate = [panel](QTreeWidgetItem* item) {
+            panel->scrollToItem(item);
+            QTest::mouseClick(panel->viewport(), Qt::LeftButton, Qt::NoModifier, panel->visualItemRect(item).center());
+            QCOMPARE(panel->currentItem(), item);
+            QTest::keyClick(panel, Qt::Key_Return);
+        };
+        auto* duplicate = row("duplicate behavior name");
+        QVERIFY(duplicate);
+        // The message names the element it cites instead of its line in the file.
+        QCOMPARE(duplicate->text(1), QString("duplicate behavior name 'open_2'; the first is behavior 'open_2'"));
+        QCOMPARE(duplicate->text(0), QString("behavior 'open_2'"));
+        window_->select(FeatureKind::Part, 0);
+        activate(duplicate);
+        QVERIFY(window_->currentKind() == FeatureKind::Behavior);
+        QCOMPARE(window_->currentIndex(), 9);  // the second open_2, not the first
+
+        auto* reference = row("DoCmd names no command");
+        QVERIFY(reference);
+        QCOMPARE(reference->text(0), QString("behavior 'open_1', instruction 6"));
+        activate(reference);
+        QVERIFY(window_->currentKind() == FeatureKind::Behavior);
+        QCOMPARE(window_->currentIndex(), 4);
+        auto* plan = qobject_cast<BehaviorEditor*>(window_->editor(FeatureKind::Behavior))->planView();
+        QCOMPARE(plan->currentIndex().row(), 5);
     }
 
     void addsDuplicatesMovesAndDeletesWithUndo()

@@ -242,10 +242,9 @@ void BehaviorEditor::refresh()
     }
     QStringList general;
     const auto& diagnostics = document()->diagnostics();
-    const auto& addresses = document()->addresses();
-    for (std::size_t i = 0; i < diagnostics.size() && i < addresses.size(); ++i) {
-        const auto& a = addresses[i];
-        if (shown && !a.description && a.kind == FeatureKind::Behavior && a.index == index() && a.instruction < 0)
+    for (std::size_t i = 0; i < diagnostics.size(); ++i) {
+        const auto& a = diagnostics[i].subject;
+        if (shown && a.kind == FeatureKind::Behavior && a.index == index() && a.instruction < 0)
             general << diagnosticHtml(diagnostics[i].severity == Severity::Error,
                                       QString::fromStdString(diagnostics[i].message));
     }

@@ -79,10 +79,9 @@ void PlanModel::load(int behavior)
                                                   : std::vector<Instruction>{};
     std::vector<std::vector<InstructionMark>> marks(plan.size());
     const auto& diagnostics = document_->diagnostics();
-    const auto& addresses = document_->addresses();
-    for (std::size_t i = 0; i < diagnostics.size() && i < addresses.size(); ++i) {
-        const auto& a = addresses[i];
-        if (a.description || a.kind != FeatureKind::Behavior || a.index != behavior || a.instruction < 0 ||
+    for (std::size_t i = 0; i < diagnostics.size(); ++i) {
+        const auto& a = diagnostics[i].subject;
+        if (a.kind != FeatureKind::Behavior || a.index != behavior || a.instruction < 0 ||
             a.instruction >= static_cast<int>(plan.size()))
             continue;
         marks[static_cast<std::size_t>(a.instruction)].push_back(
