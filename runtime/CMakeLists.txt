@@ -1,10 +1,10 @@
 # The simulation library (no Qt): compiled definitions, instances, plan threads, users.
 add_library(somod_runtime
+  src/actor/kinematicactor.cpp
   src/definition.cpp
   src/directuser.cpp
   src/instance.cpp
   src/interpreter.cpp
-  src/kinematicactor.cpp
   src/scenarioplayer.cpp
   src/scenarioreader.cpp
   src/scene.cpp

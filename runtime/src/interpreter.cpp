@@ -43,7 +43,8 @@ std::string_view Scene::resolvedName(const Instance& instance, FeatureKind kind,
 {
     const auto& model = instance.definition().model();
     switch (kind) {
-    case FeatureKind::Position: return model.positions[instance.definition().slots(index).front()].name;
+    case FeatureKind::Position:
+        return model.positions[instance.definition().positionSlots(index).front()].name;
     case FeatureKind::Command: return instance.definition().commandName(index);
     case FeatureKind::Variable: return model.variables[index].name;
     case FeatureKind::Behavior: return model.behaviors[index].name;
@@ -224,7 +225,7 @@ bool Scene::execute(Thread& thread, const CompiledInstruction& ins)
         if (!user)
             return done();
         // Among the slots of the name, the one with the fewest users now (the first on a tie).
-        const auto slots = definition.slots(group);
+        const auto slots = definition.positionSlots(group);
         std::uint32_t slot = slots.front();
         for (const auto candidate : slots)
             if (instance.slotUsers[candidate] < instance.slotUsers[slot])
@@ -246,7 +247,7 @@ bool Scene::execute(Thread& thread, const CompiledInstruction& ins)
         const auto items = definition.list(list);
         for (std::uint32_t i = 0; i < items.size(); ++i) {
             const auto group = resolve(thread, items[i], indexed);
-            const auto& point = instance.positions[definition.slots(group).front()].point;
+            const auto& point = instance.positions[definition.positionSlots(group).front()].point;
             const double distance = user ? (instance.frame() * toVector(point) - user->position()).norm() : 0;
             if (distance < bestDistance) {
                 bestDistance = distance;
@@ -254,8 +255,8 @@ bool Scene::execute(Thread& thread, const CompiledInstruction& ins)
             }
         }
         const auto chosen = resolve(thread, items[best], indexed);
-        const auto& value = instance.positions[definition.slots(chosen).front()];
-        for (const auto slot : definition.slots(resolve(thread, ins.args[0], false))) {
+        const auto& value = instance.positions[definition.positionSlots(chosen).front()];
+        for (const auto slot : definition.positionSlots(resolve(thread, ins.args[0], false))) {
             instance.positions[slot].point = value.point;
             instance.positions[slot].direction = value.direction;
         }
@@ -311,8 +312,8 @@ bool Scene::execute(Thread& thread, const CompiledInstruction& ins)
     case Op::SetPos: {
         const auto to = resolve(thread, ins.args[0], indexed);
         const auto from = resolve(thread, ins.args[1], indexed);
-        const auto value = instance.positions[definition.slots(from).front()];
-        for (const auto slot : definition.slots(to)) {
+        const auto value = instance.positions[definition.positionSlots(from).front()];
+        for (const auto slot : definition.positionSlots(to)) {
             instance.positions[slot].point = value.point;
             instance.positions[slot].direction = value.direction;
         }

@@ -88,7 +88,10 @@ public:
     std::span<const std::uint32_t> list(const Operand& operand) const;
 
     // Position names and their slots (indices into model().positions).
-    std::span<const std::uint32_t> slots(std::uint32_t positionGroup) const { return positionGroups_[positionGroup]; }
+    std::span<const std::uint32_t> positionSlots(std::uint32_t positionGroup) const
+    {
+        return positionGroups_[positionGroup];
+    }
     std::size_t positionGroupCount() const { return positionGroups_.size(); }
     // Command names and their lines.
     std::span<const CompiledCommandLine> command(std::uint32_t group) const { return commandGroups_[group]; }
