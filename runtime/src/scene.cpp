@@ -195,23 +195,39 @@ Scene::Thread& Scene::startThread(std::uint32_t instance, std::uint32_t behavior
     return thread;
 }
 
+// One frame, in phases: the threads start and run, then the objects move, then the users
+// (who may ride a part that moved), then the finished threads leave.
 void Scene::step()
 {
-    // Object control behaviors start when the object is placed, and again the frame after they end.
-    std::size_t restartsKept = 0;
+    restartObjectControl();
+    startRequests();
+    runThreads();
+    animateObjects();
+    moveUsers();
+    endFinishedThreads();
+    ++frame_;
+}
+
+// Object control behaviors start when the object is placed, and again the frame after they end.
+void Scene::restartObjectControl()
+{
+    std::size_t kept = 0;
     for (const auto& restart : restarts_) {
         if (restart.frame <= frame_)
             startThread(restart.instance, restart.behavior, none, none);
         else
-            restarts_[restartsKept++] = restart;
+            restarts_[kept++] = restart;
     }
-    restarts_.resize(restartsKept);
-    startRequests();
+    restarts_.resize(kept);
+}
 
-    // Each thread in creation order runs its local instructions up to its next long one.
-    // (A thread that runs reads its instance and its user, far apart in memory: those of the
-    // threads a few places ahead that look due are asked for while this one runs.)
-    // (Small scenes stay in the caches and need none of it.)
+// The scheduler (thesis 5.3): each thread that is due, in creation order, runs its local
+// instructions up to its next long one.
+// (A thread that runs reads its instance and its user, far apart in memory: those of the
+// threads a few places ahead that look due are asked for while this one runs.)
+// (Small scenes stay in the caches and need none of it.)
+void Scene::runThreads()
+{
     const bool fetchAhead = active_.size() > 4096;
     for (std::size_t k = 0; k < active_.size(); ++k) {
         if (fetchAhead && k + 12 < active_.size() && due(active_[k + 12])) {
@@ -235,9 +251,14 @@ void Scene::step()
         watch(active, thread);
     }
     current_ = nullptr;
+}
 
-    // Objects move, in index order, then users (who may ride a part that moved). Only the
-    // instances a command moves are visited; those that started moving in this frame join.
+// Objects move, in index order. Only the instances a command moves are visited; those that
+// started moving in this frame join. A command that ends marks its thread's place and is traced.
+// (The instances are far apart in memory: the loop asks for the ones a few steps ahead to be
+// fetched while it works on this one.)
+void Scene::animateObjects()
+{
     if (!startedAnimating_.empty()) {
         std::sort(startedAnimating_.begin(), startedAnimating_.end());
         const auto middle = static_cast<std::ptrdiff_t>(animating_.size());
@@ -245,8 +266,6 @@ void Scene::step()
         std::inplace_merge(animating_.begin(), animating_.begin() + middle, animating_.end());
         startedAnimating_.clear();
     }
-    // (The instances and the users are far apart in memory: each loop asks for the ones a few
-    // steps ahead to be fetched while it works on this one.)
     std::size_t stillAnimating = 0;
     const bool fetchInstances = instances_.size() > 2048;
     for (std::size_t k = 0; k < animating_.size(); ++k) {
@@ -279,6 +298,12 @@ void Scene::step()
             isAnimating_[index] = 0;
     }
     animating_.resize(stillAnimating);
+}
+
+// Each user advances a frame, in index order; a walk request ends when its user arrives.
+// (The users are far apart in memory: those a few steps ahead are asked for meanwhile.)
+void Scene::moveUsers()
+{
     const double seconds = secondsPerFrame();
     const bool fetchUsers = users_.size() > 4096;
     for (std::size_t u = 0; u < users_.size(); ++u) {
@@ -300,9 +325,12 @@ void Scene::step()
             userWalks_[u] = 0;
         }
     }
+}
 
-    // Ended threads leave; object control ones start again at the next frame.
-    // (A thread finishes only while it runs, so its watch says whether it did.)
+// Ended threads leave; object control ones start again at the next frame.
+// (A thread finishes only while it runs, so its watch says whether it did.)
+void Scene::endFinishedThreads()
+{
     std::size_t kept = 0;
     for (const auto& active : active_) {
         if (active.watch != Watch::Finished) {
@@ -313,7 +341,6 @@ void Scene::step()
         freeThreads_.push_back(active.place);
     }
     active_.resize(kept);
-    ++frame_;
 }
 
 // What the thread waits for now that it stopped, for the scheduler's next look.

@@ -75,7 +75,9 @@ public:
     // Asks a user to walk to a world position (like ACE's vhwalk).
     std::uint32_t walk(std::uint32_t user, const Vector& target);
 
-    // Runs one frame: start requests, run the plan threads, animate the objects, move the users.
+    // Runs one frame: start the object control behaviors and the requests due, run the plan
+    // threads (runThreads, the scheduler), animate the objects, move the users, end the
+    // finished threads.
     void step();
     std::int64_t frame() const { return frame_; }
     double secondsPerFrame() const { return 1.0 / options_.framesPerSecond; }
@@ -134,7 +136,13 @@ private:
         std::string reason;
     };
 
+    // The phases of step(), in order.
+    void restartObjectControl();
     void startRequests();
+    void runThreads();
+    void animateObjects();
+    void moveUsers();
+    void endFinishedThreads();
     Thread& startThread(std::uint32_t instance, std::uint32_t behavior, std::uint32_t user, std::uint32_t request);
     void run(Thread& thread);
     bool waitOver(Thread& thread);
