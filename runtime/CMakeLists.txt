@@ -5,6 +5,7 @@ add_library(somod_runtime
   src/directuser.cpp
   src/instance.cpp
   src/interpreter.cpp
+  src/reach.cpp
   src/scenarioplayer.cpp
   src/scenarioreader.cpp
   src/scene.cpp

@@ -68,6 +68,7 @@ endif()
 somod_test(runtime_unit_tests unit
   runtime/interpreter_test.cpp
   runtime/motion_test.cpp
+  runtime/reach_test.cpp
   LIBS somod::runtime)
 
 # The star-vertex mesh of thesis chapter 3: table 3.1, the travel operators, building and its diagnostics.
