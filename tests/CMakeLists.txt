@@ -82,6 +82,7 @@ somod_test(mesh_tests unit
 
 # The test actor (issue 4): BVH reader, joint mapping and skeleton, resources, walking, the articulated actor.
 somod_test(actor_tests unit
+  actor/approach_test.cpp
   actor/body_test.cpp
   actor/bvh_test.cpp
   actor/gesture_test.cpp

@@ -1,8 +1,10 @@
 #include "somod/runtime/scene.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "somod/common/availability.h"
+#include "somod/runtime/reach.h"
 
 namespace somod::runtime {
 namespace {
@@ -443,6 +445,10 @@ void Scene::reachEnded(SmartObjUser& user, const GestureTask& task, const Affine
 {
     const auto& g = gesture(task.instance, task.gesture);
     traceGesture(user, task, "reach_end", errorMm, errorDeg);
+    if (reachesWithHand(g.algorithm) && errorMm > options_.reachToleranceMm) {
+        refuseGesture(user, "gesture '" + g.name + "' out of reach by " + std::to_string(std::lround(errorMm)) + " mm");
+        return;
+    }
     auto& instance = instances_[task.instance];
     const auto part = gesturePart(task);
     if (!part || (!g.take && !g.put))

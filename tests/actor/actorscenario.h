@@ -1,17 +1,31 @@
 #pragma once
 
-// How the actor tests play a scenario: read the file, choose the actors, and (unless asked
-// not to) load it, the test failing on any diagnostic.
+// How the actor tests get the articulated actor's kit and play a scenario: read the file,
+// choose the actors, and (unless asked not to) load it, the test failing on any diagnostic.
 
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <memory>
 
+#include "somod/runtime/actor/articulatedactor.h"
 #include "somod/runtime/scenario.h"
 #include "testpaths.h"
 
 namespace somod::test {
+
+// The articulated actor's kit from resources/, loaded once, the test failing on any diagnostic.
+inline std::shared_ptr<const runtime::ActorKit> actorKit()
+{
+    static const auto loaded = [] {
+        std::vector<Diagnostic> diagnostics;
+        auto kit = runtime::ActorKit::load(sourceDir() / "resources", diagnostics);
+        for (const auto& d : diagnostics)
+            ADD_FAILURE() << d.toString();
+        return kit;
+    }();
+    return loaded;
+}
 
 inline std::unique_ptr<runtime::ScenarioPlayer> scenarioPlayer(
     const std::filesystem::path& file, DiagnosticSink& sink, runtime::TraceSink* trace = nullptr,

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "finalstate.h"
 #include "somod/runtime/scenario.h"
 #include "testpaths.h"
 
@@ -63,10 +64,11 @@ TEST_P(ArticulatedScenario, EndsAsWithTheKinematicActor)
     auto kinematic = play(GetParam(), ScenarioPlayer::Actors::Kinematic).state;
     auto articulated = play(GetParam(), ScenarioPlayer::Actors::Articulated).state;
     ASSERT_FALSE(articulated.is_null());
-    // Reaching takes the frames the real hand's travel asks for, so the last frame may differ.
+    // Reaching takes the frames the real hand's travel asks for, so the last frame may differ;
+    // a gesture out of reach misses by what each body lacks.
     kinematic.erase("frame");
     articulated.erase("frame");
-    EXPECT_EQ(articulated.dump(2), kinematic.dump(2));
+    EXPECT_EQ(test::withoutMisses(articulated).dump(2), test::withoutMisses(kinematic).dump(2));
 }
 
 TEST_P(ArticulatedScenario, PlaysTheSameTraceTwiceAndRecordsTheReachErrors)

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "actorscenario.h"
 #include "somod/runtime/actor/articulatedactor.h"
 #include "somod/runtime/kinematicactor.h"
 #include "testpaths.h"
@@ -12,18 +13,6 @@ namespace somod::runtime {
 namespace {
 
 std::size_t at(int i) { return static_cast<std::size_t>(i); }
-
-std::shared_ptr<const ActorKit> kit()
-{
-    static const auto loaded = [] {
-        std::vector<Diagnostic> diagnostics;
-        auto k = ActorKit::load(test::sourceDir() / "resources", diagnostics);
-        for (const auto& d : diagnostics)
-            ADD_FAILURE() << d.toString();
-        return k;
-    }();
-    return loaded;
-}
 
 // A world with nothing in it: walking needs none.
 class EmptyWorld final : public World {
@@ -85,7 +74,7 @@ struct FootTrack {
 
 TEST(WalkCycle, IsOneGaitCycleOfTheClip)
 {
-    const auto k = kit();
+    const auto k = test::actorKit();
     ASSERT_TRUE(k);
     const auto& cycle = k->cycle;
     const double seconds = static_cast<double>(cycle.frameCount()) * cycle.frameTime();
@@ -100,7 +89,7 @@ TEST(WalkCycle, IsOneGaitCycleOfTheClip)
 // Played by distance along a straight line, at any speed, a planted foot stays put.
 TEST(WalkCycle, KeepsPlantedFeetInPlaceOnAStraightWalk)
 {
-    const auto k = kit();
+    const auto k = test::actorKit();
     ASSERT_TRUE(k);
     const auto& body = k->model->body;
     for (const double step : {48.0, 30.0, 80.0}) {  // mm a frame: 1.2, 0.75 and 2 m/s at 25 fps
@@ -121,7 +110,7 @@ TEST(WalkCycle, KeepsPlantedFeetInPlaceOnAStraightWalk)
 
 TEST(WalkCycle, NeverLeavesTheJointLimits)
 {
-    const auto k = kit();
+    const auto k = test::actorKit();
     ASSERT_TRUE(k);
     for (double d = 0; d < k->cycle.stride(); d += 10) {
         Eigen::Isometry3d local;
@@ -134,7 +123,7 @@ TEST(WalkCycle, NeverLeavesTheJointLimits)
 // The actor walks where and when the kinematic actor does, its feet planted on the way.
 TEST(ArticulatedActor, ArrivesWhereAndWhenTheKinematicActorDoes)
 {
-    const auto k = kit();
+    const auto k = test::actorKit();
     ASSERT_TRUE(k);
     EmptyWorld world;
     for (const Target& target : {Target{Vector(0, 0, 4000), 0, false}, Target{Vector(2500, 0, 1800), 1.2, true},

@@ -522,7 +522,7 @@ struct Shapes {
                 drawerTranslation[0] = drawerTranslation[1] = runtime::toAffine(a.matrix).translation();
         drawerInc = desk.commands.front().inc;
         const runtime::KinematicActorOptions options;
-        restingLeftHand = Vector(200, options.shoulderHeight - 600, 150);
+        restingLeftHand = Vector(options.arm.shoulderSide, options.arm.hangingHand, 150);
     }
 };
 

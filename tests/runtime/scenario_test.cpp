@@ -3,12 +3,17 @@
 // time, and its trace shows what the scenario is about.
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
+#include <cmath>
 #include <functional>
+#include <map>
 #include <memory>
 #include <set>
 #include <sstream>
 
+#include "somod/runtime/reach.h"
 #include "somod/runtime/scenario.h"
 #include "testpaths.h"
 
@@ -407,6 +412,105 @@ TEST(ScenarioTrace, UseIndexChoosesTheSecondNames)
     const auto firsts = r.select([](const auto& l) { return l.behavior == "count"; });
     ASSERT_FALSE(firsts.empty());
     EXPECT_EQ(firsts.front().thread, r.events("request_start").at(0).thread);
+}
+
+// The reach_end events of a scenario's trace, in order (SPEC.md section 7: each carries its
+// gesture and how far the hand ended from the target).
+std::vector<nlohmann::json> reachEnds(const std::string& name)
+{
+    std::ostringstream out;
+    JsonLinesTrace trace(out);
+    SceneOptions options;
+    options.trace = &trace;
+    const auto player = load(name, options);
+    if (!player)
+        return {};
+    player->play();
+    std::vector<nlohmann::json> ends;
+    std::istringstream lines(out.str());
+    for (std::string line; std::getline(lines, line);)
+        if (auto record = nlohmann::json::parse(line); record.value("event", "") == "reach_end")
+            ends.push_back(std::move(record));
+    return ends;
+}
+
+// How far a user's hand would have to go from its shoulder to a gesture's target now.
+double armNeeded(const Scene& scene, std::uint32_t user, std::uint32_t instance, const std::string& gesture)
+{
+    const auto& actor = scene.user(user);
+    const auto index = scene.instance(instance).definition().names().find(FeatureKind::Gesture, gesture);
+    EXPECT_TRUE(index) << gesture;
+    const Vector target = scene.gestureTarget({instance, index.value_or(0), Hand::Right}).translation();
+    return (target - shoulder(ArmReach{}, actor.position(), actor.yaw(), Hand::Right, target)).norm();
+}
+
+// UserDoGest with the target beyond the arm (no UserGoTo before it): each actor walks until it
+// is within reach, then reaches the push exactly; the plan goes on and the bell rings twice.
+TEST(ScenarioTrace, AGestureOutOfReachMakesTheUserComeCloseEnough)
+{
+    Recorded r("gesture_comes_close_enough");
+    ASSERT_TRUE(r.player);
+    const auto& scene = r.scene();
+    const Vector annStart = scene.user(0).position();
+    EXPECT_GT(armNeeded(scene, 0, 0, "press_low"), 3000);
+    EXPECT_GT(armNeeded(scene, 1, 0, "press_low"), 2000);
+    r.player->play();
+    EXPECT_EQ(r.request(0).status, RequestStatus::Done);
+    EXPECT_EQ(r.request(1).status, RequestStatus::Done);
+    EXPECT_EQ(scene.instance(0).variables[0], 2);  // rings
+    // Both walked (more than three metres for ann) and stand where the push is within reach,
+    // with the arm not quite stretched.
+    EXPECT_GT((scene.user(0).position() - annStart).norm(), 3000);
+    for (std::uint32_t user = 0; user < 2; ++user) {
+        const double needed = armNeeded(scene, user, 0, "press_low");
+        EXPECT_LT(needed, ArmReach{}.length) << user;
+        EXPECT_NEAR(needed, 0.8 * ArmReach{}.length, 1) << user;
+    }
+    const auto ends = reachEnds("gesture_comes_close_enough");
+    ASSERT_EQ(ends.size(), 2u);
+    for (const auto& end : ends)
+        EXPECT_EQ(end["error_mm"].get<double>(), 0) << end.dump();
+    // The gesture's instruction started the walk: ann's reach ends after more than 3 m at
+    // 1.2 m/s (62 frames).
+    const auto gestures = r.instructions("UserDoGest");
+    ASSERT_EQ(gestures.size(), 2u);
+    EXPECT_GT(ends[0]["frame"].get<std::int64_t>(), gestures[0].frame + 62);
+}
+
+// When coming closer cannot help, the gesture fails its request with how far it missed, as the
+// reach_end says: the high push is out of reach from anywhere (ann goes 200 mm short of the
+// wall below it, then reaches in vain), and bob, attached to the mat, does not walk at all.
+// Neither plan goes on past its gesture.
+TEST(ScenarioTrace, AGestureStillOutOfReachFailsWithHowFar)
+{
+    Recorded r("gesture_out_of_reach");
+    ASSERT_TRUE(r.player);
+    const auto& scene = r.scene();
+    const Vector bobStart = scene.user(1).position();
+    r.player->play();
+    const auto ends = reachEnds("gesture_out_of_reach");
+    ASSERT_EQ(ends.size(), 2u);
+    std::map<std::string, double> missed;
+    for (const auto& end : ends)
+        missed[end["gesture"].get<std::string>()] = end["error_mm"].get<double>();
+    // ann: shoulder 1400 mm up and 200 mm aside, 200 mm before the wall; the push 2600 mm up.
+    const double annMiss = std::hypot(200.0, 200.0, 1200.0) - ArmReach{}.length;
+    EXPECT_NEAR(missed["press_high"], annMiss, 1);
+    EXPECT_GT(missed["press_low"], 2500);
+    EXPECT_EQ(r.request(0).status, RequestStatus::Failed);
+    EXPECT_EQ(r.request(0).reason,
+              "gesture 'press_high' out of reach by " + std::to_string(std::lround(missed["press_high"])) + " mm");
+    EXPECT_EQ(r.request(1).status, RequestStatus::Failed);
+    EXPECT_EQ(r.request(1).reason,
+              "gesture 'press_low' out of reach by " + std::to_string(std::lround(missed["press_low"])) + " mm");
+    const Vector ann = scene.user(0).position();
+    EXPECT_NEAR(std::hypot(ann.x(), ann.z() - 60), 200, 1e-6);
+    EXPECT_EQ(scene.user(1).position(), bobStart);
+    EXPECT_TRUE(scene.user(1).attachment());
+    EXPECT_TRUE(r.instructions("DoCmd").empty());
+    EXPECT_EQ(scene.instance(0).variables[0], 0);  // rings
+    for (const auto& end : r.events("request_end"))
+        EXPECT_EQ(end.status, "failed");
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include <set>
 #include <sstream>
 
+#include "finalstate.h"
 #include "runsotool.h"
 
 namespace somod {
@@ -287,7 +288,8 @@ protected:
 
 // The state sotool prints with the kinematic actor is the expected file, byte for byte; with
 // the default, articulated, actor it is the same state, except the frame it ended at (a body
-// takes a frame or two longer over some gestures); and every trace line follows SPEC.md.
+// takes a frame or two longer over some gestures) and the N of a reason "out of reach by N mm"
+// (each body misses by what it lacks); and every trace line follows SPEC.md.
 TEST_P(PlayScenario, PrintsTheExpectedStateAndATraceOfSpecLines)
 {
     const auto scenario = scenarioFolder() / (GetParam() + ".json");
@@ -302,7 +304,7 @@ TEST_P(PlayScenario, PrintsTheExpectedStateAndATraceOfSpecLines)
     ASSERT_FALSE(state.is_discarded()) << result.out;
     state.erase("frame");
     expectedState.erase("frame");
-    EXPECT_EQ(state, expectedState) << result.out;
+    EXPECT_EQ(test::withoutMisses(state), test::withoutMisses(expectedState)) << result.out;
 
     std::ifstream trace(folder / "trace.jsonl");
     std::string text;

@@ -158,6 +158,7 @@ void ArticulatedActor::stopKeyframe()
 
 void ArticulatedActor::goTo(const Target& target, World&)
 {
+    approaching_ = false;
     stopGesture();
     stopKeyframe();
     standUp();
@@ -213,11 +214,21 @@ void ArticulatedActor::arrive()
     busy_ = false;
 }
 
+// Out of reach, and free to walk, the actor first goes closer (reach.h).
 void ArticulatedActor::doGesture(const GestureTask& task, World& world)
 {
-    const auto& body = kit_->model->body;
-    const Gesture& g = world.gesture(task.instance, task.gesture);
     gesture_ = task;
+    approaching_ = walkCloser(*this, options_.arm, task, world);
+    if (approaching_)
+        return;
+    startGesture(world);
+}
+
+void ArticulatedActor::startGesture(World& world)
+{
+    const auto& body = kit_->model->body;
+    const GestureTask task = gesture_;
+    const Gesture& g = world.gesture(task.instance, task.gesture);
     if (g.algorithm == "Keyframe") {
         // The clip named by the hand shape, at the parameter's speed (0: its own), in place.
         stopGesture();
@@ -282,6 +293,10 @@ void ArticulatedActor::update(World& world, double seconds)
         }
         break;
     case Activity::Reaching: break;
+    }
+    if (approaching_ && activity_ == Activity::Idle) {
+        approaching_ = false;
+        startGesture(world);
     }
     secondsPerFrame_ = seconds;
     ride(world);

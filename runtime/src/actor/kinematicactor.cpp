@@ -53,6 +53,7 @@ void KinematicActor::goTo(const Target& target, World&)
 {
     resolvePose();
     following_ = false;
+    approaching_ = false;
     targetPosition_ = target.position;
     targetYaw_ = target.yaw;
     targetTurn_ = target.turn;
@@ -135,15 +136,35 @@ void KinematicActor::arrive()
     busy_ = false;
 }
 
+// Out of reach, and free to walk, the actor first goes closer (reach.h).
 void KinematicActor::doGesture(const GestureTask& task, World& world)
 {
+    resolvePose();
     following_ = false;
     gesture_ = task;
+    approaching_ = walkCloser(*this, options_.arm, task, world);
+    if (approaching_)
+        return;
+    startReaching(world);
+}
+
+// The reaching phase, from the hand's rest to as near the target as the arm gets.
+void KinematicActor::startReaching(World& world)
+{
     busy_ = true;
     activity_ = Activity::Reaching;
-    const double travel = (world.gestureTarget(task).translation() - restingHand(task.hand)).norm();
+    const double travel = (reachedHand(world) - restingHand(gesture_.hand)).norm();
     reachFrames_ = std::max(5, static_cast<int>(std::ceil(travel * 35.0 / 1000.0)));
     reachFrame_ = 0;
+}
+
+// Where the gesture's hand gets now: on the target, or at arm's length towards it.
+Vector KinematicActor::reachedHand(const World& world) const
+{
+    const Vector target = world.gestureTarget(gesture_).translation();
+    if (!reachesWithHand(world.gesture(gesture_.instance, gesture_.gesture).algorithm))
+        return target;
+    return handReach(options_.arm, shoulder(options_.arm, position(), yaw(), gesture_.hand, target), target);
 }
 
 void KinematicActor::update(World& world, double seconds)
@@ -169,14 +190,22 @@ void KinematicActor::update(World& world, double seconds)
             busy_ = false;
             const Gesture& g = world.gesture(gesture_.instance, gesture_.gesture);
             following_ = g.follow && !g.part.empty();
-            // The hand is at the target; a part it takes keeps its place before the actor.
-            const Affine hand = world.gestureTarget(gesture_);
+            // The hand is as near the target as it gets; a part it takes keeps its place
+            // before the actor.
+            Affine hand = world.gestureTarget(gesture_);
+            const Vector reached = reachedHand(world);
+            const double error = (hand.translation() - reached).norm();
+            hand.translation() = reached;
             const bool held = holding().has_value();
-            world.reachEnded(*this, gesture_, hand, 0, 0);
+            world.reachEnded(*this, gesture_, hand, error, 0);
             if (holding() && !held)
                 heldHand() = placement(position(), yaw()).inverse() * hand;
         }
         break;
+    }
+    if (approaching_ && activity_ == Activity::Idle) {
+        approaching_ = false;
+        startReaching(world);
     }
     // The hand lets go once the part it follows has stopped and a new instruction comes.
     ride(world);
@@ -188,7 +217,7 @@ Vector KinematicActor::restingHand(Hand hand) const
 {
     resolvePose();
     const double side = hand == Hand::Right ? -1 : 1;  // facing +z with y up, the right is -x
-    const Vector local(side * 200, options_.shoulderHeight - 600, 150);
+    const Vector local(side * options_.arm.shoulderSide, options_.arm.hangingHand, 150);
     return placement(position_, yaw_) * local;
 }
 
@@ -196,7 +225,7 @@ Vector KinematicActor::hand(Hand which, const World& world) const
 {
     if ((activity_ == Activity::Reaching || following_) && which == gesture_.hand) {
         const Vector rest = restingHand(which);
-        const Vector goal = world.gestureTarget(gesture_).translation();
+        const Vector goal = reachedHand(world);
         if (following_)
             return goal;
         const double t = std::min(1.0, static_cast<double>(reachFrame_) / reachFrames_);

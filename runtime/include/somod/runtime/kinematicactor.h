@@ -2,6 +2,7 @@
 
 #include <array>
 
+#include "somod/runtime/reach.h"
 #include "somod/runtime/user.h"
 
 namespace somod::runtime {
@@ -9,14 +10,16 @@ namespace somod::runtime {
 struct KinematicActorOptions {
     double speed = 1200;              // mm per second
     double turnRate = 3.14159265358979;  // radians per second, turning in place
-    double shoulderHeight = 1400;     // where the hands rest from, mm above the feet
+    ArmReach arm;                     // the shoulders, the arm's reach, where the hands hang
 };
 
 // The simple actor: walks at a constant speed along a smooth path (a cubic curve leaving in
 // its heading) and turns in place to face where a position says; a gesture takes the
 // reaching time of thesis 5.4.3 (35 frames per metre of hand travel, at least 5), then the
-// hand follows its part while the part moves. It has no skeleton, so its hand reaches
-// exactly (reach errors are 0).
+// hand follows its part while the part moves. It has no skeleton: its hand gets to the target
+// when the target is within the arm's reach (reach.h) and stops at arm's length otherwise,
+// the reach error being what is left. A target out of reach makes it walk closer first,
+// unless it is attached to a part.
 class KinematicActor final : public SmartObjUser {
 public:
     KinematicActor(std::string name, const Vector& position, double yaw, KinematicActorOptions options = {});
@@ -42,11 +45,13 @@ public:
 private:
     void setPose(const Vector& position, double yaw) override;
     void startWalking();
+    void startReaching(World& world);
     void arrive();
     void walk(double distance);
     void resolvePose() const;
     void checkHeadings() const;
     Vector restingHand(Hand hand) const;
+    Vector reachedHand(const World& world) const;
 
     enum class Activity : std::uint8_t { Idle, TurnToPath, Walking, TurnToTarget, Reaching };
     static constexpr std::size_t samples = 24;
@@ -67,6 +72,7 @@ private:
     mutable bool yawPending_ = false;   // yawTangent_ gives the heading
     bool arcSorted_ = false;            // arc_ holds no NaN (so it does not decrease)
     mutable std::uint8_t uncheckedCount_ = 0;
+    bool approaching_ = false;  // walking closer to reach gesture_
     int reachFrame_ = 0;   // the gesture's reaching phase
     int reachFrames_ = 0;
     KinematicActorOptions options_;

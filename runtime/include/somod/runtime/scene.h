@@ -45,6 +45,9 @@ struct SceneOptions {
     // endless DoBh recursion or a plan that never reaches a long instruction.
     std::size_t localInstructionBudget = 10000;
     std::size_t callDepthLimit = 256;
+    // A gesture of the hand whose reach ends farther than this from its target (mm) fails its
+    // request: "gesture 'G' out of reach by N mm". (DirectUser's tolerance is as much.)
+    double reachToleranceMm = 50;
     // PythonFunc runs only when the file is trusted and the application gives an
     // interpreter; otherwise it is skipped and reported.
     bool trustPython = false;

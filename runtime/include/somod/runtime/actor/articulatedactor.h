@@ -4,7 +4,8 @@
 // play --actor articulated` puts in a scene. It goes where the kinematic actor goes and when
 // (the same path, speed and turns: walkpath.h), with its skeleton walking the BVH cycle in step
 // with the distance covered; a gesture is the push action (pushaction.h) with the look and
-// hand actions beside it, and the reach_end it reports carries the hand's remaining error.
+// hand actions beside it, and the reach_end it reports carries the hand's remaining error. A
+// target out of reach (reach.h) makes it walk closer first, unless it is attached to a part.
 
 #include <array>
 #include <filesystem>
@@ -21,6 +22,7 @@
 #include "somod/runtime/actor/sitaction.h"
 #include "somod/runtime/actor/walkcycle.h"
 #include "somod/runtime/actor/walkpath.h"
+#include "somod/runtime/reach.h"
 #include "somod/runtime/user.h"
 
 namespace somod::runtime {
@@ -50,6 +52,9 @@ struct ArticulatedActorOptions {
     double turnRate = 3.14159265358979;       // radians per second, turning in place
     double blendSeconds = 0.3;                // from one posture source to the next
     double standUpSeconds = 1.0;              // from a seat to standing (or walking)
+    // Where to stand to reach a gesture's target (the same as the kinematic actor's, so that
+    // both go to the same places); the push action then reaches as far as the body does.
+    ArmReach arm;
 };
 
 class ArticulatedActor final : public SmartObjUser {
@@ -90,6 +95,7 @@ private:
     void startWalking();
     void walk(double distance);
     void arrive();
+    void startGesture(World& world);
     void stopGesture();
     void standUp();
     void endReach(World& world, const Eigen::Isometry3d& frame, const actor::ReachError& error);
@@ -114,6 +120,7 @@ private:
     bool gesturing_ = false;   // the push action drives the arm (reaching or holding)
     bool following_ = false;
     bool reached_ = false;
+    bool approaching_ = false;  // walking closer to reach gesture_
     int handSide_ = 1;
     const actor::HandShape* shape_ = nullptr;
     Eigen::VectorXd fingersFrom_;
