@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -170,6 +171,38 @@ TEST_F(Play, FramesStopsEarlyAndShowsUnfinishedRequestsRunning)
     EXPECT_EQ(rides["requests"][1]["reason"], "not started: the frames ran out first");
 }
 
+// A gesture still out of reach after coming as close as it can (ann, 4 m from a push 2.6 m up)
+// or from a mat the user is attached to (bob): with each actor, the printed state has each
+// request failed with how far its hand missed, as the trace's reach_end says, and play exits 0.
+TEST_F(Play, PrintsAGestureOutOfReachAsAFailureWithHowFar)
+{
+    for (const std::string actor : {"kinematic", "articulated"}) {
+        SCOPED_TRACE(actor);
+        const auto result = run("play --actor " + actor + " '" +
+                                (scenarioFolder() / "gesture_out_of_reach.json").string() + "' --trace trace.jsonl");
+        ASSERT_EQ(result.exit, 0) << result.err;
+        EXPECT_EQ(result.err, "");
+        std::map<std::string, std::string> reasons;  // by actor, from the trace's reach_end
+        std::ifstream trace(folder / "trace.jsonl");
+        for (std::string text; std::getline(trace, text);) {
+            const auto line = Json::parse(text);
+            if (line.value("event", "") == "reach_end")
+                reasons[line["actor"].get<std::string>()] =
+                    "gesture '" + line["gesture"].get<std::string>() + "' out of reach by " +
+                    std::to_string(std::lround(line["error_mm"].get<double>())) + " mm";
+        }
+        ASSERT_EQ(reasons.size(), 2u);
+        const auto state = Json::parse(result.out);
+        ASSERT_EQ(state["requests"].size(), 2u);
+        for (const auto& request : state["requests"]) {
+            EXPECT_EQ(request["status"], "failed") << request;
+            EXPECT_EQ(request["reason"], reasons[request["actor"].get<std::string>()]) << request;
+        }
+        EXPECT_EQ(state["requests"][0]["reason"].get<std::string>().rfind("gesture 'press_high' out of reach by ", 0), 0u);
+        EXPECT_EQ(state["requests"][1]["reason"].get<std::string>().rfind("gesture 'press_low' out of reach by ", 0), 0u);
+    }
+}
+
 TEST_F(Play, ReportsASkippedPythonFuncOnStandardError)
 {
     const auto scenario = "'" + (scenarioFolder() / "python_skipped.json").string() + "'";
@@ -288,7 +321,7 @@ protected:
 
 // The state sotool prints with the kinematic actor is the expected file, byte for byte; with
 // the default, articulated, actor it is the same state, except the frame it ended at (a body
-// takes a frame or two longer over some gestures) and the N of a reason "out of reach by N mm"
+// takes a few frames longer over some gestures) and the N of a reason "out of reach by N mm"
 // (each body misses by what it lacks); and every trace line follows SPEC.md.
 TEST_P(PlayScenario, PrintsTheExpectedStateAndATraceOfSpecLines)
 {
