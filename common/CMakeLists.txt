@@ -6,6 +6,7 @@ add_library(somod_common
   src/names.cpp
   src/nametable.cpp
   src/numbers.cpp
+  src/planblocks.cpp
   src/references.cpp
   src/resourcefolder.cpp
   src/smartobject.cpp

@@ -23,6 +23,7 @@ somod_test(common_tests unit
   common/catalog_test.cpp
   common/nametable_test.cpp
   common/numbers_test.cpp
+  common/planblocks_test.cpp
   common/references_test.cpp
   common/subject_test.cpp
   common/validator_test.cpp

@@ -26,19 +26,48 @@ constexpr RawEntry rawEntries[] = {
 #undef SOMOD_INSTRUCTION
 };
 
-ParamKind parseKind(std::string_view kind)
+// Each parameter kind once, in the enum's order: its word in instructions.def, its name for
+// people, and the kind of feature it names.
+struct KindEntry {
+    ParamKind kind;
+    std::string_view word;
+    std::string_view name;
+    std::optional<FeatureKind> names;
+};
+
+constexpr KindEntry kindEntries[] = {
+    {ParamKind::Variable, "variable", "variable", FeatureKind::Variable},
+    {ParamKind::Value, "value", "number", std::nullopt},
+    {ParamKind::Position, "position", "position", FeatureKind::Position},
+    {ParamKind::PositionList, "positions", "position list", FeatureKind::Position},
+    {ParamKind::Gesture, "gesture", "gesture", FeatureKind::Gesture},
+    {ParamKind::Hand, "hand", "hand", std::nullopt},
+    {ParamKind::Part, "part", "part", FeatureKind::Part},
+    {ParamKind::Command, "command", "command", FeatureKind::Command},
+    {ParamKind::Behavior, "behavior", "behavior", FeatureKind::Behavior},
+    {ParamKind::Text, "text", "text", std::nullopt},
+};
+
+constexpr bool inEnumOrder()
 {
-    static constexpr std::pair<std::string_view, ParamKind> kinds[] = {
-        {"variable", ParamKind::Variable}, {"value", ParamKind::Value},
-        {"position", ParamKind::Position}, {"positions", ParamKind::PositionList},
-        {"gesture", ParamKind::Gesture},   {"hand", ParamKind::Hand},
-        {"part", ParamKind::Part},         {"command", ParamKind::Command},
-        {"behavior", ParamKind::Behavior}, {"text", ParamKind::Text},
-    };
-    for (const auto& [name, value] : kinds)
-        if (name == kind)
-            return value;
-    throw std::logic_error("instructions.def: unknown parameter kind " + std::string(kind));
+    for (std::size_t i = 0; i < std::size(kindEntries); ++i)
+        if (static_cast<std::size_t>(kindEntries[i].kind) != i)
+            return false;
+    return std::size(kindEntries) == static_cast<std::size_t>(ParamKind::Text) + 1;
+}
+static_assert(inEnumOrder(), "kindEntries must list every ParamKind in the enum's order");
+
+const KindEntry& entry(ParamKind kind)
+{
+    return kindEntries[static_cast<std::size_t>(kind)];
+}
+
+ParamKind parseKind(std::string_view word)
+{
+    for (const auto& known : kindEntries)
+        if (known.word == word)
+            return known.kind;
+    throw std::logic_error("instructions.def: unknown parameter kind " + std::string(word));
 }
 
 std::vector<ParamSpec> parseParams(std::string_view text)
@@ -72,19 +101,12 @@ bool equalIgnoringCase(std::string_view a, std::string_view b)
 
 std::string_view toString(ParamKind kind)
 {
-    switch (kind) {
-    case ParamKind::Variable: return "variable";
-    case ParamKind::Value: return "number";
-    case ParamKind::Position: return "position";
-    case ParamKind::PositionList: return "position list";
-    case ParamKind::Gesture: return "gesture";
-    case ParamKind::Hand: return "hand";
-    case ParamKind::Part: return "part";
-    case ParamKind::Command: return "command";
-    case ParamKind::Behavior: return "behavior";
-    case ParamKind::Text: return "text";
-    }
-    return "?";
+    return entry(kind).name;
+}
+
+std::optional<FeatureKind> namedFeature(ParamKind kind)
+{
+    return entry(kind).names;
 }
 
 std::string_view toString(InstructionGroup group)

@@ -1,6 +1,5 @@
 #include "somod/common/references.h"
 
-#include <optional>
 #include <stdexcept>
 #include <type_traits>
 
@@ -12,20 +11,6 @@ namespace {
 std::string inQuotes(std::string_view text)
 {
     return "'" + std::string(text) + "'";
-}
-
-std::optional<FeatureKind> kindOf(ParamKind kind)
-{
-    switch (kind) {
-    case ParamKind::Variable: return FeatureKind::Variable;
-    case ParamKind::Position:
-    case ParamKind::PositionList: return FeatureKind::Position;
-    case ParamKind::Gesture: return FeatureKind::Gesture;
-    case ParamKind::Part: return FeatureKind::Part;
-    case ParamKind::Command: return FeatureKind::Command;
-    case ParamKind::Behavior: return FeatureKind::Behavior;
-    default: return std::nullopt;
-    }
 }
 
 // Calls `visit` with every string of `object` that names a feature of `kind`; the names of a
@@ -66,7 +51,7 @@ void forEachReference(Object& object, FeatureKind kind, Visit&& visit)
             if (!spec)
                 continue;
             for (std::size_t a = 0; a < instruction.args.size() && a < spec->params.size(); ++a) {
-                if (kindOf(spec->params[a].kind) != kind)
+                if (namedFeature(spec->params[a].kind) != kind)
                     continue;
                 std::string text = "behavior " + inQuotes(behavior.name) + ", instruction " + std::to_string(i + 1) +
                                    ": " + instruction.name;

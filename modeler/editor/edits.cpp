@@ -1,6 +1,7 @@
 #include "edits.h"
 
 #include <QCoreApplication>
+#include <algorithm>
 
 #include "somod/common/references.h"
 
@@ -31,19 +32,12 @@ FeatureType<Kind> newFeature(const SmartObject& object, const std::string& name)
     return feature;
 }
 
-const char* baseName(FeatureKind kind)
+// The name a new feature of `kind` starts from: the kind's name as a token ("state_machine").
+std::string baseName(FeatureKind kind)
 {
-    switch (kind) {
-    case FeatureKind::Part: return "part";
-    case FeatureKind::Action: return "action";
-    case FeatureKind::Command: return "command";
-    case FeatureKind::Position: return "position";
-    case FeatureKind::Gesture: return "gesture";
-    case FeatureKind::Variable: return "variable";
-    case FeatureKind::Behavior: return "behavior";
-    case FeatureKind::StateMachine: return "state_machine";
-    }
-    return "feature";
+    std::string name(toString(kind));
+    std::replace(name.begin(), name.end(), ' ', '_');
+    return name;
 }
 
 }  // namespace

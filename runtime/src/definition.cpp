@@ -4,27 +4,10 @@
 
 #include "somod/common/availability.h"
 #include "somod/common/numbers.h"
+#include "somod/common/planblocks.h"
 #include "somod/common/validator.h"
 
 namespace somod::runtime {
-namespace {
-
-std::optional<FeatureKind> kindOf(ParamKind kind)
-{
-    switch (kind) {
-    case ParamKind::Variable: return FeatureKind::Variable;
-    case ParamKind::Position:
-    case ParamKind::PositionList: return FeatureKind::Position;
-    case ParamKind::Gesture: return FeatureKind::Gesture;
-    case ParamKind::Part: return FeatureKind::Part;
-    case ParamKind::Command: return FeatureKind::Command;
-    case ParamKind::Behavior: return FeatureKind::Behavior;
-    default: return std::nullopt;
-    }
-}
-
-}  // namespace
-
 Definition::Definition(SmartObject object, std::string fileName)
     : model_(std::move(object)), names_(model_), fileName_(std::move(fileName))
 {
@@ -243,8 +226,9 @@ void Definition::compilePlans()
         compiled.type = behaviorType(behavior);
         if (compiled.type == BehaviorType::ObjectControl)
             objectControl_.push_back(b);
-        std::vector<std::vector<std::uint32_t>> open;  // the branches of each If block not yet closed
-        for (const auto& instruction : behavior.plan) {
+        const auto blocks = matchBlocks(behavior.plan);
+        for (std::size_t at = 0; at < behavior.plan.size(); ++at) {
+            const auto& instruction = behavior.plan[at];
             const InstructionSpec& spec = *catalog.find(instruction.name);
             CompiledInstruction out;
             out.op = spec.op;
@@ -271,7 +255,7 @@ void Definition::compilePlans()
                     lists_.insert(lists_.end(), items.begin(), items.end());
                     operands_.push_back(list);
                     out.args[i] = static_cast<std::uint32_t>(operands_.size() - 1);
-                } else if (const auto kind = kindOf(param.kind)) {
+                } else if (const auto kind = namedFeature(param.kind)) {
                     out.args[i] = addOperand(*kind, param.kind, arg, indexed);
                 } else {
                     Operand plain;
@@ -282,20 +266,8 @@ void Definition::compilePlans()
                     out.args[i] = static_cast<std::uint32_t>(operands_.size() - 1);
                 }
             }
-            const auto here = static_cast<std::uint32_t>(compiled.plan.size());
-            if (spec.op == Op::If) {
-                open.push_back({here});
-            } else if (spec.op == Op::ElseIf || spec.op == Op::Else || spec.op == Op::EndIf) {
-                auto& branches = open.back();
-                compiled.plan[branches.back()].nextBranch = here;
-                if (spec.op != Op::EndIf) {
-                    branches.push_back(here);
-                } else {
-                    for (const auto branch : branches)
-                        compiled.plan[branch].endIf = here;
-                    open.pop_back();
-                }
-            }
+            out.nextBranch = blocks.branches[at].next;
+            out.endIf = blocks.branches[at].end;
             compiled.plan.push_back(out);
         }
     }

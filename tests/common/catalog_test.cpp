@@ -80,6 +80,28 @@ TEST(Catalog, ParameterKindsFollowTheAppendix)
     EXPECT_EQ(catalog.spec(Op::Else).maxArity(), 0u);
 }
 
+TEST(Catalog, EachParameterKindNamesItsFeatureKind)
+{
+    const std::pair<ParamKind, std::optional<FeatureKind>> expected[] = {
+        {ParamKind::Variable, FeatureKind::Variable}, {ParamKind::Value, std::nullopt},
+        {ParamKind::Position, FeatureKind::Position}, {ParamKind::PositionList, FeatureKind::Position},
+        {ParamKind::Gesture, FeatureKind::Gesture},   {ParamKind::Hand, std::nullopt},
+        {ParamKind::Part, FeatureKind::Part},         {ParamKind::Command, FeatureKind::Command},
+        {ParamKind::Behavior, FeatureKind::Behavior}, {ParamKind::Text, std::nullopt},
+    };
+    for (const auto& [param, feature] : expected)
+        EXPECT_EQ(namedFeature(param), feature) << toString(param);
+    // A kind's name for people is not its word in instructions.def.
+    EXPECT_EQ(toString(ParamKind::Value), "number");
+    EXPECT_EQ(toString(ParamKind::PositionList), "position list");
+    // Actions and state machines are never named by a plan.
+    for (const auto& spec : Catalog::instance().instructions())
+        for (const auto& param : spec.params)
+            EXPECT_TRUE(namedFeature(param.kind) != FeatureKind::Action &&
+                        namedFeature(param.kind) != FeatureKind::StateMachine)
+                << spec.name;
+}
+
 TEST(Catalog, FindsByExactNameAndSuggestsByCase)
 {
     const auto& catalog = Catalog::instance();

@@ -4,26 +4,10 @@
 #include "somod/common/catalog.h"
 #include "somod/common/names.h"
 #include "somod/common/numbers.h"
+#include "somod/common/planblocks.h"
 
 namespace somod::validation {
 namespace {
-
-std::optional<FeatureKind> referencedKind(ParamKind kind)
-{
-    switch (kind) {
-    case ParamKind::Variable: return FeatureKind::Variable;
-    case ParamKind::Position:
-    case ParamKind::PositionList: return FeatureKind::Position;
-    case ParamKind::Gesture: return FeatureKind::Gesture;
-    case ParamKind::Part: return FeatureKind::Part;
-    case ParamKind::Command: return FeatureKind::Command;
-    case ParamKind::Behavior: return FeatureKind::Behavior;
-    case ParamKind::Value:
-    case ParamKind::Hand:
-    case ParamKind::Text: return std::nullopt;
-    }
-    return std::nullopt;
-}
 
 std::string parameterList(const InstructionSpec& spec)
 {
@@ -41,12 +25,6 @@ std::string countText(std::size_t count, std::string_view word)
     return std::to_string(count) + " " + std::string(word) + (count == 1 ? "" : "s");
 }
 
-// An If block being read: where it opened, and whether its Else has been seen.
-struct OpenBlock {
-    const Instruction* opener;
-    bool seenElse = false;
-};
-
 class PlanChecker {
 public:
     PlanChecker(Context& context, std::size_t index)
@@ -60,7 +38,8 @@ private:
     void argument(const Instruction& instruction, const ParamSpec& param, const Argument& arg, bool indexed);
     void reference(const Instruction& instruction, FeatureKind kind, std::string_view name, SourceLocation where,
                    bool indexed);
-    void flow(const Instruction& instruction, Op op);
+    void blocks(std::uint32_t at);
+    void unclosedBlocks();
     void markUsed(const Instruction& instruction, const InstructionSpec* likely);
     Subject about(const Instruction& instruction, int argument = -1) const
     {
@@ -72,10 +51,12 @@ private:
     const Behavior& behavior_;
     int argument_ = -1;  // the one argument() is checking, for reference()
     std::vector<const Instruction*> userInstructions_;
-    std::vector<OpenBlock> blocks_;
     const Instruction* pendingIndex_ = nullptr;
     const Instruction* firstPrivate_ = nullptr;
     const Instruction* firstObjectControl_ = nullptr;
+    // The plan's block errors (planblocks.h), reported as the checker reaches each one.
+    std::vector<PlanBlocks::Error> blockErrors_ = matchBlocks(behavior_.plan).errors;
+    std::size_t nextBlockError_ = 0;
 };
 
 void PlanChecker::check()
@@ -84,12 +65,14 @@ void PlanChecker::check()
         context_.warning(behavior_.location, subject(FeatureKind::Behavior, index_),
                          "behavior " + inQuotes(behavior_.name) + " has no instructions");
     const auto& catalog = Catalog::instance();
-    for (const auto& instruction : behavior_.plan) {
+    for (std::uint32_t at = 0; at < behavior_.plan.size(); ++at) {
         if (context_.stopped())
             return;
+        const auto& instruction = behavior_.plan[at];
         const InstructionSpec* spec = catalog.find(instruction.name);
         context_.specs.push_back(spec);
         this->instruction(instruction, spec);
+        blocks(at);
     }
     // Markers may stand anywhere in a plan, so the type is known only now.
     const auto type = firstObjectControl_ ? BehaviorType::ObjectControl
@@ -101,9 +84,7 @@ void PlanChecker::check()
             context_.error(user->location, about(*user),
                            "object control behavior " + inQuotes(behavior_.name) + " cannot use " + user->name +
                                ": object control behaviors run without a user");
-    for (const auto& block : blocks_)
-        context_.error(block.opener->location, about(*block.opener),
-                       "this If has no EndIf before the end of behavior " + inQuotes(behavior_.name));
+    unclosedBlocks();
     if (pendingIndex_)
         context_.warning(pendingIndex_->location, about(*pendingIndex_),
                          "UseIndex affects nothing: no indexed instruction follows it in behavior " +
@@ -167,7 +148,6 @@ void PlanChecker::instruction(const Instruction& instruction, const InstructionS
     } else {
         markUsed(instruction, spec);
     }
-    flow(instruction, op);
 }
 
 bool PlanChecker::arity(const Instruction& instruction, const InstructionSpec& spec)
@@ -234,7 +214,7 @@ void PlanChecker::argument(const Instruction& instruction, const ParamSpec& para
         return;
     }
     default:
-        reference(instruction, *referencedKind(param.kind), arg.text, where, indexed);
+        reference(instruction, *namedFeature(param.kind), arg.text, where, indexed);
         return;
     }
 }
@@ -257,7 +237,7 @@ void PlanChecker::markUsed(const Instruction& instruction, const InstructionSpec
     for (std::size_t i = 0; i < instruction.args.size(); ++i) {
         const auto& text = instruction.args[i].text;
         if (likely && i < likely->params.size()) {
-            if (const auto kind = referencedKind(likely->params[i].kind)) {
+            if (const auto kind = namedFeature(likely->params[i].kind)) {
                 std::string_view list = text;
                 for (std::size_t start = 0; start <= list.size();) {
                     const auto comma = likely->params[i].kind == ParamKind::PositionList
@@ -274,39 +254,53 @@ void PlanChecker::markUsed(const Instruction& instruction, const InstructionSpec
     }
 }
 
-// If, ElseIf, Else and EndIf must nest like the blocks of a program.
-void PlanChecker::flow(const Instruction& instruction, Op op)
+// If, ElseIf, Else and EndIf must nest like the blocks of a program: the errors of instruction
+// `at`, reported after its other errors.
+void PlanChecker::blocks(std::uint32_t at)
 {
-    // A message that cites the If of the innermost block.
-    const auto opened = [&](std::string text) {
-        const auto& opener = *blocks_.back().opener;
-        Message message(std::move(text));
-        message.cite(about(opener), lineText(opener.location));
-        return message;
-    };
-    switch (op) {
-    case Op::If: blocks_.push_back({&instruction, false}); return;
-    case Op::ElseIf:
-        if (blocks_.empty())
+    using Problem = PlanBlocks::Problem;
+    for (; nextBlockError_ < blockErrors_.size(); ++nextBlockError_) {
+        const auto& error = blockErrors_[nextBlockError_];
+        if (error.problem == Problem::IfWithoutEndIf || error.instruction != at)
+            return;
+        const auto& instruction = behavior_.plan[at];
+        // A message that cites the If of the block the instruction stands in.
+        const auto opened = [&](std::string text) {
+            const auto& opener = behavior_.plan[error.opener];
+            Message message(std::move(text));
+            message.cite(about(opener), lineText(opener.location));
+            return message;
+        };
+        switch (error.problem) {
+        case Problem::ElseIfWithoutIf:
             context_.error(instruction.location, about(instruction), "ElseIf without an If before it");
-        else if (blocks_.back().seenElse)
+            break;
+        case Problem::ElseIfAfterElse:
             context_.error(instruction.location, about(instruction), opened("ElseIf after the Else of the If on "));
-        return;
-    case Op::Else:
-        if (blocks_.empty())
+            break;
+        case Problem::ElseWithoutIf:
             context_.error(instruction.location, about(instruction), "Else without an If before it");
-        else if (blocks_.back().seenElse)
+            break;
+        case Problem::SecondElse:
             context_.error(instruction.location, about(instruction), opened("a second Else for the If on "));
-        else
-            blocks_.back().seenElse = true;
-        return;
-    case Op::EndIf:
-        if (blocks_.empty())
+            break;
+        case Problem::EndIfWithoutIf:
             context_.error(instruction.location, about(instruction), "EndIf without an If before it");
-        else
-            blocks_.pop_back();
-        return;
-    default: return;
+            break;
+        case Problem::IfWithoutEndIf: break;
+        }
+    }
+}
+
+// The Ifs still open at the end of the plan, outermost first.
+void PlanChecker::unclosedBlocks()
+{
+    for (const auto& error : blockErrors_) {
+        if (error.problem != PlanBlocks::Problem::IfWithoutEndIf)
+            continue;
+        const auto& opener = behavior_.plan[error.instruction];
+        context_.error(opener.location, about(opener),
+                       "this If has no EndIf before the end of behavior " + inQuotes(behavior_.name));
     }
 }
 

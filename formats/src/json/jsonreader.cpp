@@ -126,21 +126,21 @@ void Reader::member(NodeId id)
     if (key == "description")
         return description(id);
     if (key == "parts")
-        return records(id, "part", [&](Record& r) { part(r); });
+        return records(id, toString(FeatureKind::Part), [&](Record& r) { part(r); });
     if (key == "actions")
-        return records(id, "action", [&](Record& r) { action(r); });
+        return records(id, toString(FeatureKind::Action), [&](Record& r) { action(r); });
     if (key == "commands")
-        return records(id, "command", [&](Record& r) { command(r); });
+        return records(id, toString(FeatureKind::Command), [&](Record& r) { command(r); });
     if (key == "positions")
-        return records(id, "position", [&](Record& r) { position(r); });
+        return records(id, toString(FeatureKind::Position), [&](Record& r) { position(r); });
     if (key == "gestures")
-        return records(id, "gesture", [&](Record& r) { gesture(r); });
+        return records(id, toString(FeatureKind::Gesture), [&](Record& r) { gesture(r); });
     if (key == "variables")
-        return records(id, "variable", [&](Record& r) { variable(r); });
+        return records(id, toString(FeatureKind::Variable), [&](Record& r) { variable(r); });
     if (key == "behaviors")
-        return records(id, "behavior", [&](Record& r) { behavior(r); });
+        return records(id, toString(FeatureKind::Behavior), [&](Record& r) { behavior(r); });
     if (key == "state_machines")
-        return records(id, "state machine", [&](Record& r) { stateMachine(r); });
+        return records(id, toString(FeatureKind::StateMachine), [&](Record& r) { stateMachine(r); });
     if (key == "unknown_sections")
         return records(id, "unknown section", [&](Record& r) { unknownSection(r); });
     unknownMember(id);

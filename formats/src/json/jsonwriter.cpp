@@ -247,7 +247,7 @@ void Writer::description(const Description& description)
 
 void Writer::part(const Part& part)
 {
-    const Owner owner{"part", part.name};
+    const Owner owner{toString(FeatureKind::Part), part.name};
     emit_.open('{', false);
     emit_.key("name");
     text(part.name, part.location, "name", owner);
@@ -274,7 +274,7 @@ void Writer::part(const Part& part)
 
 void Writer::action(const Action& action)
 {
-    const Owner owner{"action", action.name};
+    const Owner owner{toString(FeatureKind::Action), action.name};
     emit_.open('{', false);
     emit_.key("name");
     text(action.name, action.location, "name", owner);
@@ -297,7 +297,7 @@ void Writer::action(const Action& action)
 
 void Writer::command(const CommandLine& command)
 {
-    const Owner owner{"command", command.name};
+    const Owner owner{toString(FeatureKind::Command), command.name};
     emit_.open('{', false);
     emit_.key("name");
     text(command.name, command.location, "name", owner);
@@ -316,7 +316,7 @@ void Writer::command(const CommandLine& command)
 
 void Writer::position(const Position& position)
 {
-    const Owner owner{"position", position.name};
+    const Owner owner{toString(FeatureKind::Position), position.name};
     emit_.open('{', false);
     emit_.key("name");
     text(position.name, position.location, "name", owner);
@@ -329,7 +329,7 @@ void Writer::position(const Position& position)
 
 void Writer::gesture(const Gesture& gesture)
 {
-    const Owner owner{"gesture", gesture.name};
+    const Owner owner{toString(FeatureKind::Gesture), gesture.name};
     emit_.open('{', false);
     emit_.key("name");
     text(gesture.name, gesture.location, "name", owner);
@@ -358,7 +358,7 @@ void Writer::gesture(const Gesture& gesture)
 
 void Writer::variable(const Variable& variable)
 {
-    const Owner owner{"variable", variable.name};
+    const Owner owner{toString(FeatureKind::Variable), variable.name};
     emit_.open('{', false);
     emit_.key("name");
     text(variable.name, variable.location, "name", owner);
@@ -369,7 +369,7 @@ void Writer::variable(const Variable& variable)
 
 void Writer::behavior(const Behavior& behavior)
 {
-    const Owner owner{"behavior", behavior.name};
+    const Owner owner{toString(FeatureKind::Behavior), behavior.name};
     emit_.open('{', true);
     emit_.key("name");
     text(behavior.name, behavior.location, "name", owner);
@@ -399,7 +399,7 @@ void Writer::instruction(const Instruction& instruction, const Owner& behavior)
 
 void Writer::stateMachine(const StateMachine& machine)
 {
-    const Owner owner{"state machine", machine.name};
+    const Owner owner{toString(FeatureKind::StateMachine), machine.name};
     emit_.open('{', true);
     emit_.key("name");
     text(machine.name, machine.location, "name", owner);

@@ -53,7 +53,7 @@ QStringList choices(const ParamSpec* param, const SmartObject& object)
     if (param->kind == ParamKind::Hand)
         return {fromView(leftHandName), fromView(rightHandName)};
     QStringList list;
-    if (const auto kind = namedKind(param->kind)) {
+    if (const auto kind = namedFeature(param->kind)) {
         QSet<QString> seen;
         for (std::size_t i = 0; i < featureCount(object, *kind); ++i) {
             const auto name = QString::fromStdString(featureName(object, *kind, i));

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "somod/common/numbers.h"
+#include "somod/common/references.h"
 #include "somod/formats/legacyformat.h"
 
 namespace somod::editor {
@@ -13,29 +14,23 @@ std::string_view nameOf(Op op)
     return Catalog::instance().spec(op).name;
 }
 
-template <typename Features>
-std::string firstName(const Features& features, std::string_view skip = {})
+// The first name of the object's features of `kind` other than `skip`.
+std::string firstName(const SmartObject& object, FeatureKind kind, std::string_view skip = {})
 {
-    for (const auto& feature : features)
-        if (feature.name != skip)
-            return feature.name;
+    for (std::size_t i = 0; i < featureCount(object, kind); ++i)
+        if (const auto& name = featureName(object, kind, i); name != skip)
+            return name;
     return {};
 }
 
 std::string defaultArgument(ParamKind kind, const SmartObject& object, std::string_view behavior)
 {
-    switch (kind) {
-    case ParamKind::Variable: return firstName(object.variables);
-    case ParamKind::Value: return formatLegacyNumber(1);
-    case ParamKind::Position:
-    case ParamKind::PositionList: return firstName(object.positions);
-    case ParamKind::Gesture: return firstName(object.gestures);
-    case ParamKind::Hand: return std::string(rightHandName);
-    case ParamKind::Part: return firstName(object.parts);
-    case ParamKind::Command: return firstName(object.commands);
-    case ParamKind::Behavior: return firstName(object.behaviors, behavior);
-    case ParamKind::Text: break;
-    }
+    if (kind == ParamKind::Value)
+        return formatLegacyNumber(1);
+    if (kind == ParamKind::Hand)
+        return std::string(rightHandName);
+    if (const auto named = namedFeature(kind))
+        return firstName(object, *named, *named == FeatureKind::Behavior ? behavior : std::string_view{});
     return {};
 }
 
@@ -68,43 +63,6 @@ bool startsBehaviorBlock(std::string_view text)
 }
 
 }  // namespace
-
-std::vector<int> planDepths(const std::vector<Instruction>& plan)
-{
-    std::vector<int> depths;
-    depths.reserve(plan.size());
-    int depth = 0;
-    for (const auto& instruction : plan) {
-        if (instruction.name == nameOf(Op::If)) {
-            depths.push_back(depth++);
-        } else if (instruction.name == nameOf(Op::ElseIf) || instruction.name == nameOf(Op::Else)) {
-            depths.push_back(std::max(0, depth - 1));
-        } else if (instruction.name == nameOf(Op::EndIf)) {
-            depth = std::max(0, depth - 1);
-            depths.push_back(depth);
-        } else {
-            depths.push_back(depth);
-        }
-    }
-    return depths;
-}
-
-std::optional<FeatureKind> namedKind(ParamKind kind)
-{
-    switch (kind) {
-    case ParamKind::Variable: return FeatureKind::Variable;
-    case ParamKind::Position:
-    case ParamKind::PositionList: return FeatureKind::Position;
-    case ParamKind::Gesture: return FeatureKind::Gesture;
-    case ParamKind::Part: return FeatureKind::Part;
-    case ParamKind::Command: return FeatureKind::Command;
-    case ParamKind::Behavior: return FeatureKind::Behavior;
-    case ParamKind::Value:
-    case ParamKind::Hand:
-    case ParamKind::Text: break;
-    }
-    return std::nullopt;
-}
 
 Instruction newInstruction(const InstructionSpec& spec, const SmartObject& object, std::string_view behavior)
 {

@@ -14,13 +14,6 @@ namespace somod::editor {
 // editor builds the new behavior with these and makes it one undo step (edits.h).
 // Rows are instruction indices; row lists are sorted and hold no duplicates.
 
-// How deep each instruction sits in If blocks: If, ElseIf, Else and EndIf at the depth of
-// their block, the instructions they guard one deeper. Unbalanced blocks never go below 0.
-std::vector<int> planDepths(const std::vector<Instruction>& plan);
-
-// The feature kind a parameter of `kind` names, if it names one.
-std::optional<FeatureKind> namedKind(ParamKind kind);
-
 // A new instruction of `spec`. Required parameters get the object's first name of their
 // kind (a behavior other than `behavior` for DoBh), 1 for a number, so that a new
 // instruction is valid wherever the object allows it.

@@ -10,6 +10,7 @@
 #include <algorithm>
 
 #include "planedits.h"
+#include "somod/common/planblocks.h"
 
 namespace somod::editor {
 namespace {
@@ -93,7 +94,7 @@ void PlanModel::load(int behavior)
         beginResetModel();
     behavior_ = behavior;
     plan_ = std::move(plan);
-    depths_ = planDepths(plan_);
+    depths_ = matchBlocks(plan_).depths;
     marks_ = std::move(marks);
     if (reset)
         endResetModel();

@@ -6,11 +6,15 @@
 #include <string_view>
 #include <vector>
 
+#include "somod/common/featurekind.h"
+
 namespace somod {
 
 // What a parameter of a plan instruction names or holds.
 enum class ParamKind { Variable, Value, Position, PositionList, Gesture, Hand, Part, Command, Behavior, Text };
 std::string_view toString(ParamKind kind);  // "variable", "number", "position", ...
+// The kind of feature a parameter of `kind` names (a position list: positions), if it names one.
+std::optional<FeatureKind> namedFeature(ParamKind kind);
 
 // Every instruction of appendix 10.1, in catalog order.
 enum class Op : unsigned char {
