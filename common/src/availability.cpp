@@ -20,37 +20,48 @@ std::optional<double> valueOf(const NameTable& names, std::span<const double> va
 
 }  // namespace
 
+std::vector<OpeningCheck> openingChecks(const Behavior& behavior)
+{
+    const auto& catalog = Catalog::instance();
+    const auto checkVar = catalog.spec(Op::CheckVar).name;
+    const auto useIndex = catalog.spec(Op::UseIndex).name;
+    std::vector<OpeningCheck> checks;
+    // A UseIndex applies to the next indexed instruction; in the opening that is a CheckVar,
+    // and a second UseIndex before it replaces the first.
+    const Instruction* pendingIndex = nullptr;
+    for (const auto& instruction : behavior.plan) {
+        if (instruction.name == useIndex) {
+            pendingIndex = &instruction;
+        } else if (instruction.name == checkVar) {
+            checks.push_back({&instruction, pendingIndex});
+            pendingIndex = nullptr;
+        } else {
+            break;
+        }
+    }
+    return checks;
+}
+
 Availability availability(const NameTable& names, const Behavior& behavior, std::span<const double> values)
 {
     if (behaviorType(behavior) != BehaviorType::UserSelectable)
-        return {false, nullptr};
-    const auto& catalog = Catalog::instance();
-    const auto& checkVar = catalog.spec(Op::CheckVar);
-    for (std::size_t i = 0; i < behavior.plan.size(); ++i) {
-        const auto& instruction = behavior.plan[i];
-        if (instruction.name != checkVar.name)
-            continue;
-        if (instruction.args.size() != 2)
-            return {false, &instruction};
-        // A UseIndex applies to the next indexed instruction, over the others in between.
-        double index = 0;
-        for (std::size_t j = i; j-- > 0;) {
-            const InstructionSpec* spec = catalog.find(behavior.plan[j].name);
-            if (!spec)
-                continue;
-            if (spec->op == Op::UseIndex) {
-                if (behavior.plan[j].args.size() == 1)
-                    index = valueOf(names, values, behavior.plan[j].args[0].text, 0).value_or(0);
-                break;
-            }
-            if (spec->indexed)
-                break;
+        return {};
+    Availability result;
+    for (const auto& [check, useIndex] : openingChecks(behavior)) {
+        bool holds = false;
+        if (check->args.size() == 2) {
+            double index = 0;
+            if (useIndex && useIndex->args.size() == 1)
+                index = valueOf(names, values, useIndex->args[0].text, 0).value_or(0);
+            const auto a = valueOf(names, values, check->args[0].text, index);
+            const auto b = valueOf(names, values, check->args[1].text, index);
+            holds = a && b && valuesEqual(*a, *b);
         }
-        const auto a = valueOf(names, values, instruction.args[0].text, index);
-        const auto b = valueOf(names, values, instruction.args[1].text, index);
-        return {a && b && valuesEqual(*a, *b), &instruction};
+        if (!holds)
+            result.failing.push_back(check);
     }
-    return {true, nullptr};
+    result.available = result.failing.empty();
+    return result;
 }
 
 std::vector<double> initialValues(const SmartObject& object)

@@ -12,21 +12,23 @@
 namespace somod::cli {
 namespace {
 
-// Why the deciding CheckVar fails, in the values it compared.
+// Why the opening CheckVars that fail do, in the values each compared ("; " between them).
 std::string reason(const Availability& availability, const NameTable& names, const std::vector<double>& values)
 {
-    if (availability.available || !availability.deciding)
-        return {};
-    const auto& check = *availability.deciding;
-    std::string text = "CheckVar";
-    for (const auto& arg : check.args)
-        text += " " + arg.text;
-    text += " fails:";
-    for (std::size_t i = 0; i < check.args.size(); ++i) {
-        const auto& name = check.args[i].text;
-        const auto index = names.find(FeatureKind::Variable, name);
-        text += (i == 0 ? " " : ", ") + name + " is " +
-                (index ? formatShortestNumber(values[*index]) : std::string("unknown"));
+    std::string text;
+    for (const auto* check : availability.failing) {
+        if (!text.empty())
+            text += "; ";
+        text += "CheckVar";
+        for (const auto& arg : check->args)
+            text += " " + arg.text;
+        text += " fails:";
+        for (std::size_t i = 0; i < check->args.size(); ++i) {
+            const auto& name = check->args[i].text;
+            const auto index = names.find(FeatureKind::Variable, name);
+            text += (i == 0 ? " " : ", ") + name + " is " +
+                    (index ? formatShortestNumber(values[*index]) : std::string("unknown"));
+        }
     }
     return text;
 }
@@ -109,7 +111,7 @@ Command interactionsCommand(CLI::App& sotool)
             const auto equals = setting.find('=');
             return equals != std::string::npos && equals > 0;
         }));
-    command->add_flag("--all", options->all, "list the unavailable behaviors too, each with the CheckVar that fails");
+    command->add_flag("--all", options->all, "list the unavailable behaviors too, each with the CheckVars that fail");
     command->add_flag("--json", options->json,
                       "print {\"available\": [...], \"unavailable\": [{\"name\", \"reason\"}]} instead");
     command->footer(

@@ -33,53 +33,36 @@ std::optional<std::uint32_t> Definition::behavior(std::string_view name) const
 }
 
 // What somod::availability() decides, taken apart once (the model does not change): the
-// type, then the first CheckVar of the plan; only a UseIndex before it makes the variables
-// depend on the values, and then availability() is asked each time.
+// type, then the CheckVars that open the plan (openingChecks()); only a UseIndex among them
+// makes the variables depend on the values, and then availability() is asked each time.
 void Definition::compileAvailability()
 {
-    const auto& catalog = Catalog::instance();
-    const auto checkVar = catalog.spec(Op::CheckVar).name;
     for (const auto& behavior : model_.behaviors) {
         Decision decision;
-        decision.kind = Decision::Kind::Always;
-        if (behaviorType(behavior) != BehaviorType::UserSelectable) {
+        decision.kind = Decision::Kind::Equal;
+        decision.begin = static_cast<std::uint32_t>(equalPairs_.size());
+        if (behaviorType(behavior) != BehaviorType::UserSelectable)
             decision.kind = Decision::Kind::Never;
-        } else {
-            for (std::size_t i = 0; i < behavior.plan.size(); ++i) {
-                const auto& instruction = behavior.plan[i];
-                if (instruction.name != checkVar)
-                    continue;
-                if (instruction.args.size() != 2) {
-                    decision.kind = Decision::Kind::Never;
-                    break;
-                }
-                bool indexed = false;
-                for (std::size_t j = i; j-- > 0;) {
-                    const InstructionSpec* spec = catalog.find(behavior.plan[j].name);
-                    if (!spec)
-                        continue;
-                    if (spec->op == Op::UseIndex) {
-                        indexed = behavior.plan[j].args.size() == 1;
-                        break;
-                    }
-                    if (spec->indexed)
-                        break;
-                }
-                if (indexed) {
-                    decision.kind = Decision::Kind::Ask;
-                    break;
-                }
-                // With no index a name stands for itself (NameTable::indexed).
-                const auto a = names_.find(FeatureKind::Variable, instruction.args[0].text);
-                const auto b = names_.find(FeatureKind::Variable, instruction.args[1].text);
-                if (!a || !b) {
-                    decision.kind = Decision::Kind::Never;
-                    break;
-                }
-                decision = {Decision::Kind::Equal, *a, *b};
+        for (const auto& [check, useIndex] : openingChecks(behavior)) {
+            if (decision.kind != Decision::Kind::Equal)
                 break;
+            if (check->args.size() != 2) {
+                decision.kind = Decision::Kind::Never;
+            } else if (useIndex) {
+                decision.kind = Decision::Kind::Ask;
+            } else {
+                // With no index a name stands for itself (NameTable::indexed).
+                const auto a = names_.find(FeatureKind::Variable, check->args[0].text);
+                const auto b = names_.find(FeatureKind::Variable, check->args[1].text);
+                if (a && b)
+                    equalPairs_.emplace_back(*a, *b);
+                else
+                    decision.kind = Decision::Kind::Never;
             }
         }
+        if (decision.kind != Decision::Kind::Equal)
+            equalPairs_.resize(decision.begin);
+        decision.count = static_cast<std::uint32_t>(equalPairs_.size()) - decision.begin;
         decisions_.push_back(decision);
     }
 }
@@ -89,10 +72,13 @@ bool Definition::available(std::uint32_t behavior, std::span<const double> value
     const auto& decision = decisions_[behavior];
     switch (decision.kind) {
     case Decision::Kind::Never: return false;
-    case Decision::Kind::Always: return true;
-    case Decision::Kind::Equal:
-        return decision.a < values.size() && decision.b < values.size() &&
-               valuesEqual(values[decision.a], values[decision.b]);
+    case Decision::Kind::Equal: {
+        const auto pairs = std::span(equalPairs_).subspan(decision.begin, decision.count);
+        return std::all_of(pairs.begin(), pairs.end(), [&](const auto& pair) {
+            return pair.first < values.size() && pair.second < values.size() &&
+                   valuesEqual(values[pair.first], values[pair.second]);
+        });
+    }
     case Decision::Kind::Ask: break;
     }
     return availability(names_, model_.behaviors[behavior], values).available;

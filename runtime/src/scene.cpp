@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "somod/common/availability.h"
 #include "somod/runtime/reach.h"
 
 namespace somod::runtime {
@@ -124,7 +123,7 @@ std::vector<std::string_view> Scene::interactions(std::uint32_t index) const
     const auto& definition = instance.definition();
     std::vector<std::string_view> available;
     for (std::size_t b = 0; b < definition.behaviors().size(); ++b)
-        if (availability(definition.names(), definition.model().behaviors[b], instance.variables).available)
+        if (definition.available(static_cast<std::uint32_t>(b), instance.variables))
             available.push_back(definition.behaviors()[b].name);
     return available;
 }

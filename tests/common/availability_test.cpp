@@ -54,9 +54,8 @@ TEST(Availability, LiftCallsTheCabinOnlyFromTheOtherFloor)
     EXPECT_NE(std::find(names.begin(), names.end(), "moveto"), names.end());
 }
 
-TEST(Availability, OnlyTheFirstCheckVarDecidesAndUseIndexAppliesToIt)
-{
-    const auto text = std::string(R"(SMART OBJECT DESCRIPTION
+// The object of the next tests: two conditions and where they stand.
+const std::string twoConditions = R"(SMART OBJECT DESCRIPTION
 VARIABLES
 a 1
 b 2
@@ -65,30 +64,119 @@ i 2
 one 1
 END
 BEHAVIORS :
-BEHAVIOR first_decides
+BEHAVIOR both
   CheckVar a one
   CheckVar b one
+  Pause
 END
-BEHAVIOR indexed
+BEHAVIOR after_pause
+  CheckVar a one
+  Pause
+  CheckVar b one
+END
+BEHAVIOR second_indexed
+  CheckVar a one
   UseIndex i
+  CheckVar b one
+END
+BEHAVIOR first_indexed
+  UseIndex i
+  CheckVar b one
+  CheckVar b one
+END
+BEHAVIOR pause_first
   Pause
   CheckVar b one
 END
 END
-)");
+)";
+
+SmartObject readText(const std::string& text)
+{
     const auto result = LegacyFormat().read(text, "x.so");
-    ASSERT_TRUE(result.ok());
-    const auto& object = *result.object;
+    EXPECT_TRUE(result.ok());
+    return *result.object;
+}
+
+// The plan indices of the CheckVars availability() finds failing; a user-selectable behavior is
+// available exactly when there are none.
+std::vector<std::size_t> failing(const NameTable& names, const Behavior& behavior, std::span<const double> values)
+{
+    const auto state = availability(names, behavior, values);
+    EXPECT_EQ(state.available, state.failing.empty()) << behavior.name;
+    std::vector<std::size_t> at;
+    for (const auto* check : state.failing)
+        at.push_back(static_cast<std::size_t>(check - behavior.plan.data()));
+    return at;
+}
+
+using Indices = std::vector<std::size_t>;
+
+TEST(Availability, EveryOpeningCheckVarMustHold)
+{
+    const auto object = readText(twoConditions);
     const NameTable names(object);
-    const auto values = initialValues(object);
-    const auto first = availability(names, object.behaviors[0], values);
-    EXPECT_TRUE(first.available);
-    EXPECT_EQ(first.deciding, &object.behaviors[0].plan[0]);
-    // UseIndex i (= 2) makes "CheckVar b one" check b_2, which holds 1; Pause is not indexed.
-    EXPECT_TRUE(availability(names, object.behaviors[1], values).available);
-    auto other = values;
-    other[3] = 1;  // i = 1: the plain names, b = 2 != 1
-    EXPECT_FALSE(availability(names, object.behaviors[1], other).available);
+    auto values = initialValues(object);
+    const auto& both = object.behaviors[0];
+    // a = 1 holds, b = 2 does not: unavailable, and b's CheckVar is the one that fails.
+    EXPECT_EQ(failing(names, both, values), Indices{1});
+    EXPECT_FALSE(availability(names, both, values).available);
+    // Both hold: available.
+    values[1] = 1;
+    EXPECT_EQ(failing(names, both, values), Indices{});
+    EXPECT_TRUE(availability(names, both, values).available);
+    // Neither holds: both named, in plan order.
+    values[0] = 0;
+    values[1] = 0;
+    EXPECT_EQ(failing(names, both, values), (Indices{0, 1}));
+}
+
+TEST(Availability, ACheckVarAfterAnotherInstructionDoesNotDecide)
+{
+    const auto object = readText(twoConditions);
+    const NameTable names(object);
+    auto values = initialValues(object);
+    const auto& afterPause = object.behaviors[1];
+    // b = 2 != 1, but its CheckVar comes after a Pause.
+    EXPECT_TRUE(availability(names, afterPause, values).available);
+    values[0] = 0;  // the opening one still decides
+    EXPECT_EQ(failing(names, afterPause, values), Indices{0});
+    // A plan that opens with a Pause has no deciding CheckVar: b = 2 != 1, and yet available.
+    EXPECT_TRUE(openingChecks(object.behaviors[4]).empty());
+    EXPECT_TRUE(availability(names, object.behaviors[4], values).available);
+}
+
+TEST(Availability, AUseIndexAmongThemAppliesToTheCheckVarAfterIt)
+{
+    const auto object = readText(twoConditions);
+    const NameTable names(object);
+    auto values = initialValues(object);
+    // UseIndex i (= 2) makes the second "CheckVar b one" check b_2, which holds 1.
+    const auto& second = object.behaviors[2];
+    const auto checks = openingChecks(second);
+    ASSERT_EQ(checks.size(), 2u);
+    EXPECT_EQ(checks[0].useIndex, nullptr);
+    EXPECT_EQ(checks[1].check, &second.plan[2]);
+    EXPECT_EQ(checks[1].useIndex, &second.plan[1]);
+    EXPECT_TRUE(availability(names, second, values).available);
+    // Only to that one: in first_indexed the second "CheckVar b one" checks b itself (2).
+    EXPECT_EQ(failing(names, object.behaviors[3], values), Indices{2});
+    // i = 1: the plain names, b = 2 != 1.
+    values[3] = 1;
+    EXPECT_EQ(failing(names, second, values), Indices{2});
+}
+
+TEST(Availability, ABehaviorNotUserSelectableFailsNoCheck)
+{
+    const auto door = test::readObject(test::templatePath("autodoor"));
+    const NameTable names(door);
+    for (const auto& behavior : door.behaviors) {
+        if (behaviorType(behavior) == BehaviorType::UserSelectable)
+            continue;
+        const auto state = availability(names, behavior, initialValues(door));
+        EXPECT_FALSE(state.available) << behavior.name;
+        EXPECT_TRUE(state.failing.empty()) << behavior.name;
+    }
 }
 
 }  // namespace

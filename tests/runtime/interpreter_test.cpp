@@ -41,7 +41,7 @@ TEST(Interpreter, ACommandTakesOneFramePerIncrementAndKeepsItsParameter)
     EXPECT_EQ(std::count(offered.begin(), offered.end(), "close_1"), 1);
 }
 
-TEST(Interpreter, UnavailableWhenTheFirstCheckVarFailsAtTheStart)
+TEST(Interpreter, UnavailableWhenTheOpeningCheckVarFailsAtTheStart)
 {
     Scene scene;
     const auto desk = scene.place(compileTemplate("desk"), "desk", Vector::Zero(), 0);
@@ -49,6 +49,51 @@ TEST(Interpreter, UnavailableWhenTheFirstCheckVarFailsAtTheStart)
     scene.step();
     EXPECT_EQ(scene.requestState(id).status, RequestStatus::Unavailable);
     EXPECT_TRUE(scene.idle());
+}
+
+TEST(Interpreter, EveryCheckVarThatOpensThePlanDecidesAvailability)
+{
+    const auto definition = plans("BEHAVIOR both\n  CheckVar flag one\n  CheckVar result zero\n  SetVar result two\nEND\n"
+                                  "BEHAVIOR raise\n  SetVar flag one\nEND\n"
+                                  "BEHAVIOR late\n  CheckVar zero zero\n  Pause\n  CheckVar flag one\nEND\n"
+                                  "BEHAVIOR indexed\n  UseIndex two\n  CheckVar flag one\n  CheckVar result zero\nEND\n",
+                                  "VARIABLES\nflag_2 1\nEND\n");
+    Scene scene;
+    const auto object = scene.place(definition, "o", Vector::Zero(), 0);
+    const auto offered = [&](const std::string& name) {
+        const auto list = scene.interactions(object);
+        return std::count(list.begin(), list.end(), name) == 1;
+    };
+    // flag = 0 fails the first condition of both, result = 0 holds the second: unavailable.
+    EXPECT_FALSE(offered("both"));
+    const auto refused = request(scene, object, "both");
+    // The CheckVar after the Pause does not decide: late starts, and that CheckVar stops it.
+    EXPECT_TRUE(offered("late"));
+    const auto late = request(scene, object, "late");
+    // UseIndex two makes the first CheckVar of indexed check flag_2 (1): available.
+    EXPECT_TRUE(offered("indexed"));
+    const auto indexed = request(scene, object, "indexed");
+    runUntilIdle(scene);
+    EXPECT_EQ(scene.requestState(refused).status, RequestStatus::Unavailable);
+    EXPECT_EQ(scene.requestState(late).status, RequestStatus::Stopped);
+    EXPECT_EQ(scene.requestState(indexed).status, RequestStatus::Done);
+    // Both hold: both runs.
+    request(scene, object, "raise");
+    runUntilIdle(scene);
+    EXPECT_TRUE(offered("both"));
+    const auto ran = request(scene, object, "both");
+    runUntilIdle(scene);
+    EXPECT_EQ(scene.requestState(ran).status, RequestStatus::Done);
+    EXPECT_EQ(variable(scene, object, "result"), 2);
+    // Now the first holds and the second (result = 2) does not: unavailable again, by the
+    // compiled pairs and through UseIndex alike.
+    EXPECT_FALSE(offered("both"));
+    EXPECT_FALSE(offered("indexed"));
+    const auto again = request(scene, object, "both");
+    const auto indexedAgain = request(scene, object, "indexed");
+    runUntilIdle(scene);
+    EXPECT_EQ(scene.requestState(again).status, RequestStatus::Unavailable);
+    EXPECT_EQ(scene.requestState(indexedAgain).status, RequestStatus::Unavailable);
 }
 
 TEST(Interpreter, ACheckVarReturnsToTheCallerAndStopsOnlyItsOwnBehavior)

@@ -234,6 +234,21 @@ TEST_F(Sotool, InteractionsFollowTheState)
     EXPECT_EQ(json["unavailable"][2]["reason"], "CheckVar floor one fails: floor is 2, one is 1");
 }
 
+TEST_F(Sotool, InteractionsGiveEveryOpeningCheckVarThatFails)
+{
+    write("two.so", "VARIABLES\nlit 0\nplugged 0\nyes 1\nEND\nBEHAVIORS :\n"
+                    "BEHAVIOR use\n  CheckVar lit yes\n  CheckVar plugged yes\n  SetVar lit yes\nEND\nEND\n");
+    EXPECT_EQ(run("interactions two.so --all").out,
+              "use\tunavailable (CheckVar lit yes fails: lit is 0, yes is 1; "
+              "CheckVar plugged yes fails: plugged is 0, yes is 1)\n");
+    // One holds, the other does not: still unavailable, for the one.
+    EXPECT_EQ(run("interactions two.so --all --set lit=1").out,
+              "use\tunavailable (CheckVar plugged yes fails: plugged is 0, yes is 1)\n");
+    const auto json = nlohmann::json::parse(run("interactions two.so --json --set plugged=1").out);
+    EXPECT_EQ(json["unavailable"][0]["reason"], "CheckVar lit yes fails: lit is 0, yes is 1");
+    EXPECT_EQ(run("interactions two.so --set lit=1 --set plugged=yes").out, "use\n");
+}
+
 TEST_F(Sotool, InteractionsRefuseAnInvalidObject)
 {
     write("bad.so", "BEHAVIORS :\nBEHAVIOR b\n  CheckVar a b\nEND\nEND\n");

@@ -138,13 +138,14 @@ private:
     std::vector<ActionMotion> motions_;  // by action
     std::vector<Affine> rest_;           // by part
     std::vector<Affine> restInverse_;
-    // By behavior: never or always available, available when variables a and b are equal,
-    // or ask somod::availability().
+    // By behavior: never available, available when each of its pairs of variables (count
+    // of equalPairs_ from begin; none: always) holds equal values, or ask somod::availability().
     struct Decision {
-        enum class Kind : std::uint8_t { Never, Always, Equal, Ask } kind = Kind::Ask;
-        std::uint32_t a = 0, b = 0;
+        enum class Kind : std::uint8_t { Never, Equal, Ask } kind = Kind::Ask;
+        std::uint32_t begin = 0, count = 0;
     };
     std::vector<Decision> decisions_;
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> equalPairs_;
 };
 
 }  // namespace somod::runtime
