@@ -397,7 +397,14 @@ bool Designer::choose(const QString& name, const QString& item)
     const auto index = view->model()->index(row, combo->modelColumn());
     view->scrollTo(index);
     const QPoint at = view->visualRect(index).center();
-    QTest::mouseMove(view->viewport(), at);
+    // The list highlights the entry under the mouse, and takes the highlighted one on release;
+    // as a user does, click once it is highlighted (the editor may set the combo box again
+    // while its list is open, when a deferred validation refreshes it).
+    if (!waitFor([view, index, at] {
+            QTest::mouseMove(view->viewport(), at);
+            return view->currentIndex() == index;
+        }))
+        return fail(QString("%1 does not highlight %2 under the mouse").arg(name, item));
     QTest::mouseClick(view->viewport(), Qt::LeftButton, Qt::NoModifier, at);
     if (!waitFor([view] { return !view->isVisible(); }))
         return fail(name + " kept its list open");
