@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <numeric>
 #include <stdexcept>
 
@@ -28,7 +29,15 @@ int taskRows(TaskKind kind)
 // The rotation vector taking orientation `from` to `to` (world frame): angle * axis.
 Eigen::Vector3d rotationError(const Eigen::Matrix3d& to, const Eigen::Matrix3d& from)
 {
-    const Eigen::AngleAxisd difference(Eigen::Quaterniond(to * from.transpose()).normalized());
+    const Eigen::Matrix3d r = to * from.transpose();
+    // Below a small angle (the last iterations of a solve) from the skew part of r, which is
+    // 2 sin(angle) axis: angle / sin(angle) = asin(s) / s = 1 + s^2 / 6 + 3 s^4 / 40 + ...,
+    // s = sin(angle), within 1e-13 for s < 0.01.
+    const Eigen::Vector3d skew(r(2, 1) - r(1, 2), r(0, 2) - r(2, 0), r(1, 0) - r(0, 1));
+    const double s2 = 0.25 * skew.squaredNorm();
+    if (s2 < 1e-4 && r.trace() > 1)
+        return (0.5 * (1 + s2 * (1.0 / 6 + s2 * (3.0 / 40)))) * skew;
+    const Eigen::AngleAxisd difference(Eigen::Quaterniond(r).normalized());
     double angle = difference.angle();
     Eigen::Vector3d axis = difference.axis();
     if (angle > 3.14159265358979323846) {
@@ -131,6 +140,10 @@ void IkSolver::configure(std::vector<int> dofs, std::vector<IkTask> tasks, RootH
         upper_[variables_ - 1] = root_.upper / rootScale;
     }
     active_.assign(at(variables_), 1);
+    forwardKnown_ = false;
+    held_.assign(at(variables_), 0);
+    forwardAngles_.resize(variables_);
+    forwardPose_.resize(s.dofCount());
     int basisRows = 0, levelRows = 1;
     for (std::size_t l = 0; l < levels_.size(); ++l) {
         if (l + 1 < levels_.size())
@@ -142,6 +155,10 @@ void IkSolver::configure(std::vector<int> dofs, std::vector<IkTask> tasks, RootH
     gram_.resize(levelRows, levelRows);
     factor_.resize(levelRows, levelRows);
     residual_.resize(levelRows);
+    carriedDofs_.assign(at(variables_), 0);
+    woodbury_.resize(levelRows, variables_);
+    small_.resize(variables_, variables_);
+    carriedStep_.resize(variables_);
     for (VectorN* v : {&step_, &contribution_, &fixed_, &moved_})
         v->resize(variables_);
 
@@ -164,10 +181,47 @@ void IkSolver::configure(std::vector<int> dofs, std::vector<IkTask> tasks, RootH
 
 namespace {
 
+// The sine and cosine of x, within an ulp of std::sin and std::cos for |x| < 4 (a joint's
+// angles), in a quarter of glibc's sincos: x reduced by the nearest multiple of pi / 2
+// (Cody and Waite, pi / 2 in two parts) and fdlibm's minimax polynomials on [-pi/4, pi/4].
+void sinCos(double x, double& sine, double& cosine)
+{
+    if (!(std::abs(x) < 4.0)) {
+        sine = std::sin(x);
+        cosine = std::cos(x);
+        return;
+    }
+    constexpr double round = 6755399441055744.0;  // 1.5 * 2^52: adding it rounds to an integer
+    const double k = (x * 0.63661977236758134308 + round) - round;
+    const double r = (x - k * 1.57079632673412561417e+00) - k * 6.07710050650619224932e-11;
+    const double z = r * r;
+    const double s =
+        r + r * z *
+                (-1.66666666666666324348e-01 +
+                 z * (8.33333333332248946124e-03 +
+                      z * (-1.98412698298579493134e-04 +
+                           z * (2.75573137070700676789e-06 + z * (-2.50507602534068634195e-08 + z * 1.58969099521155010221e-10)))));
+    const double hz = 0.5 * z, w = 1.0 - hz;
+    const double c =
+        w + (((1.0 - w) - hz) +
+             z * z *
+                 (4.16666666666666019037e-02 +
+                  z * (-1.38888888888741095749e-03 +
+                       z * (2.48015872894767294178e-05 +
+                            z * (-2.75573143513906633035e-07 + z * (2.08757232129817482790e-09 + z * -1.13596475577881948265e-11))))));
+    switch (static_cast<int>(k) & 3) {
+    case 0: sine = s; cosine = c; break;
+    case 1: sine = c; cosine = -s; break;
+    case 2: sine = -s; cosine = -c; break;
+    default: sine = -c; cosine = s; break;
+    }
+}
+
 // r = r * R(axis k, angle), k = 0, 1, 2 for x, y, z: two columns change.
 void turnAbout(Eigen::Matrix3d& r, int k, double angle)
 {
-    const double c = std::cos(angle), s = std::sin(angle);
+    double c, s;
+    sinCos(angle, s, c);
     const int a = (k + 1) % 3, b = (k + 2) % 3;
     const Eigen::Vector3d ca = r.col(a), cb = r.col(b);
     r.col(a) = c * ca + s * cb;
@@ -219,20 +273,17 @@ void IkSolver::forward(const Pose& pose, double height)
     }
 }
 
-bool IkSolver::levelRows(const Level& level, double height, MatrixRN& jacobian, VectorR& error, IkResult& result)
+bool IkSolver::levelRows(const Level& level, double height, VectorR& error, IkResult& result)
 {
-    const int dofVariables = static_cast<int>(dofs_.size());
     const double scale = options_.orientationScale;
     bool within = true;
     Eigen::Index row = 0;
     for (int k = level.firstTask; k < level.firstTask + level.taskCount; ++k) {
         const IkTask& task = tasks_[at(k)];
-        const std::uint8_t* affects = &affects_[at(k) * at(variables_)];
         const int link = linkOfJoint_[at(task.joint)];
         const Eigen::Matrix3d& r = rotation_[at(link)];
         const Eigen::Vector3d point = origin_[at(link)] + r * task.local.translation();
         const Eigen::Vector3d rise(0, task.followsRoot ? height : 0, 0);
-        const bool rootMoves = root_.enabled && !task.followsRoot;
 
         if (task.kind == TaskKind::Frame || task.kind == TaskKind::Position) {
             Eigen::Vector3d e = task.target.translation() + rise - point;
@@ -245,12 +296,6 @@ bool IkSolver::levelRows(const Level& level, double height, MatrixRN& jacobian, 
             if (distance > largest)
                 e *= largest / distance;
             error.segment<3>(row) = e;
-            for (int v = 0; v < dofVariables; ++v)
-                jacobian.block<3, 1>(row, v) =
-                    affects[v] ? Eigen::Vector3d(axis_[at(v)].cross(point - pivot_[at(v)])) : Eigen::Vector3d::Zero();
-            if (root_.enabled)
-                jacobian.block<3, 1>(row, variables_ - 1) =
-                    rootMoves ? Eigen::Vector3d(0, rootScale, 0) : Eigen::Vector3d(Eigen::Vector3d::Zero());
             row += 3;
         }
         if (task.kind == TaskKind::Frame) {
@@ -263,10 +308,6 @@ bool IkSolver::levelRows(const Level& level, double height, MatrixRN& jacobian, 
             error.segment<3>(row) = scale * e;
             if (!task.required && scale * angle > options_.maxPostureError)
                 error.segment<3>(row) *= options_.maxPostureError / (scale * angle);
-            for (int v = 0; v < dofVariables; ++v)
-                jacobian.block<3, 1>(row, v) = affects[v] ? Eigen::Vector3d(scale * axis_[at(v)]) : Eigen::Vector3d::Zero();
-            if (root_.enabled)
-                jacobian.block<3, 1>(row, variables_ - 1).setZero();
             row += 3;
         }
         if (task.kind == TaskKind::Direction) {
@@ -285,6 +326,44 @@ bool IkSolver::levelRows(const Level& level, double height, MatrixRN& jacobian, 
                                       ? options_.maxPostureError / (scale * angle) : 1.0;
             error[row] = shrink * scale * b1.dot(turn);
             error[row + 1] = shrink * scale * b2.dot(turn);
+            row += 2;
+        }
+    }
+    return within;
+}
+
+void IkSolver::levelJacobian(const Level& level, MatrixRN& jacobian) const
+{
+    const int dofVariables = static_cast<int>(dofs_.size());
+    const double scale = options_.orientationScale;
+    Eigen::Index row = 0;
+    for (int k = level.firstTask; k < level.firstTask + level.taskCount; ++k) {
+        const IkTask& task = tasks_[at(k)];
+        const std::uint8_t* affects = &affects_[at(k) * at(variables_)];
+        const int link = linkOfJoint_[at(task.joint)];
+        const Eigen::Matrix3d& r = rotation_[at(link)];
+        if (task.kind == TaskKind::Frame || task.kind == TaskKind::Position) {
+            const Eigen::Vector3d point = origin_[at(link)] + r * task.local.translation();
+            for (int v = 0; v < dofVariables; ++v)
+                jacobian.block<3, 1>(row, v) =
+                    affects[v] ? Eigen::Vector3d(axis_[at(v)].cross(point - pivot_[at(v)])) : Eigen::Vector3d::Zero();
+            if (root_.enabled)
+                jacobian.block<3, 1>(row, variables_ - 1) = root_.enabled && !task.followsRoot
+                                                                ? Eigen::Vector3d(0, rootScale, 0)
+                                                                : Eigen::Vector3d(Eigen::Vector3d::Zero());
+            row += 3;
+        }
+        if (task.kind == TaskKind::Frame) {
+            for (int v = 0; v < dofVariables; ++v)
+                jacobian.block<3, 1>(row, v) = affects[v] ? Eigen::Vector3d(scale * axis_[at(v)]) : Eigen::Vector3d::Zero();
+            if (root_.enabled)
+                jacobian.block<3, 1>(row, variables_ - 1).setZero();
+            row += 3;
+        }
+        if (task.kind == TaskKind::Direction) {
+            const Eigen::Vector3d w = task.worldAxis.normalized();
+            Eigen::Vector3d b1, b2;
+            orthogonalPair(w, b1, b2);
             for (int v = 0; v < dofVariables; ++v) {
                 jacobian(row, v) = affects[v] ? scale * b1.dot(axis_[at(v)]) : 0.0;
                 jacobian(row + 1, v) = affects[v] ? scale * b2.dot(axis_[at(v)]) : 0.0;
@@ -296,7 +375,6 @@ bool IkSolver::levelRows(const Level& level, double height, MatrixRN& jacobian, 
             row += 2;
         }
     }
-    return within;
 }
 
 namespace {
@@ -320,7 +398,66 @@ void cholesky(Eigen::Ref<Eigen::MatrixXd, 0, Eigen::OuterStride<>> g, Eigen::Ind
     }
 }
 
+// x = L^-1 x and x = L^-T x for the lower triangle L of the leading m x m block of l.
+void solveLower(const Eigen::MatrixXd& l, Eigen::VectorXd& x, Eigen::Index m)
+{
+    for (Eigen::Index i = 0; i < m; ++i) {
+        double v = x[i];
+        for (Eigen::Index k = 0; k < i; ++k)
+            v -= l(i, k) * x[k];
+        x[i] = v / l(i, i);
+    }
+}
+
+void solveLowerTransposed(const Eigen::MatrixXd& l, Eigen::VectorXd& x, Eigen::Index m)
+{
+    for (Eigen::Index i = m; i-- > 0;) {
+        double v = x[i];
+        for (Eigen::Index k = i + 1; k < m; ++k)
+            v -= l(k, i) * x[k];
+        x[i] = v / l(i, i);
+    }
+}
+
 }  // namespace
+
+bool IkSolver::carriedIn(const MatrixRN& j, Eigen::Index m, int carried)
+{
+    // residual_ holds z = L^-1 r for the first level's factor L of X X^T + lambda^2 I, X its
+    // Jacobian without the carried columns U. With them in, the step's carried components are
+    // U^T (X X^T + U U^T + lambda^2 I)^-1 r = (I + W^T W)^-1 W^T z, W = L^-1 U.
+    const Eigen::Index k = carried;
+    for (Eigen::Index c = 0; c < k; ++c) {
+        const Eigen::Index v = carriedDofs_[at(static_cast<int>(c))];
+        for (Eigen::Index i = 0; i < m; ++i) {
+            double w = j(i, v);
+            for (Eigen::Index q = 0; q < i; ++q)
+                w -= factor_(i, q) * woodbury_(q, c);
+            woodbury_(i, c) = w / factor_(i, i);
+        }
+    }
+    for (Eigen::Index a = 0; a < k; ++a) {
+        double b = 0;
+        for (Eigen::Index i = 0; i < m; ++i)
+            b += woodbury_(i, a) * residual_[i];
+        carriedStep_[a] = b;
+        for (Eigen::Index c = 0; c <= a; ++c) {
+            double g = a == c ? 1.0 : 0.0;
+            for (Eigen::Index i = 0; i < m; ++i)
+                g += woodbury_(i, a) * woodbury_(i, c);
+            small_(a, c) = g;
+        }
+    }
+    cholesky(small_, k);
+    solveLower(small_, carriedStep_, k);
+    solveLowerTransposed(small_, carriedStep_, k);
+    for (Eigen::Index a = 0; a < k; ++a) {
+        const int side = held_[at(carriedDofs_[at(static_cast<int>(a))])];
+        if (!(side > 0 ? carriedStep_[a] > 0 : carriedStep_[a] < 0))
+            return false;
+    }
+    return true;
+}
 
 void IkSolver::solveStep(VectorN& step, double postureGain)
 {
@@ -333,7 +470,19 @@ void IkSolver::solveStep(VectorN& step, double postureGain)
     const double epsilon = 1e-6;
     const int dofVariables = static_cast<int>(dofs_.size());
     fixed_.setZero(n);
-    std::fill(active_.begin(), active_.end(), std::uint8_t{1});
+    // A DOF the last step left on a limit starts out of the solution (carried), so that the
+    // first pass need not find it again. It stays out if the first level's step with it in
+    // would push it further onto its limit, as the clamping below would have found; that step
+    // follows from the first pass's factor by a low-rank update (Woodbury). If any would move
+    // off its limit, the step is solved again with every DOF in, as without carrying.
+    int carried = 0;
+    for (Eigen::Index v = 0; v < n; ++v) {
+        const bool held = held_[at(static_cast<int>(v))] != 0;
+        active_[at(static_cast<int>(v))] = held ? 0 : 1;
+        if (held)
+            carriedDofs_[at(carried++)] = static_cast<int>(v);
+    }
+    bool restart = false;
     for (int pass = 0;; ++pass) {
         step.setZero(n);
         Eigen::Index rows = 0;
@@ -368,18 +517,12 @@ void IkSolver::solveStep(VectorN& step, double postureGain)
             factor_.topLeftCorner(m, m).diagonal().array() += lambda * lambda;
             cholesky(factor_, m);
             // y = (X X^T + lambda^2)^-1 residual, then the contribution X^T y.
-            for (Eigen::Index i = 0; i < m; ++i) {
-                double v = residual_[i];
-                for (Eigen::Index k = 0; k < i; ++k)
-                    v -= factor_(i, k) * residual_[k];
-                residual_[i] = v / factor_(i, i);
+            solveLower(factor_, residual_, m);
+            if (pass == 0 && l == 0 && carried > 0 && !carriedIn(j, m, carried)) {
+                restart = true;
+                break;
             }
-            for (Eigen::Index i = m; i-- > 0;) {
-                double v = residual_[i];
-                for (Eigen::Index k = i + 1; k < m; ++k)
-                    v -= factor_(k, i) * residual_[k];
-                residual_[i] = v / factor_(i, i);
-            }
+            solveLowerTransposed(factor_, residual_, m);
             contribution_.setZero(n);
             for (Eigen::Index i = 0; i < m; ++i)
                 contribution_ += residual_[i] * projected_.row(i).transpose();
@@ -407,6 +550,13 @@ void IkSolver::solveStep(VectorN& step, double postureGain)
                 rows += m;
             }
         }
+        if (restart) {
+            restart = false;
+            carried = 0;
+            std::fill(active_.begin(), active_.end(), std::uint8_t{1});
+            pass = -1;
+            continue;
+        }
         bool clamped = false;
         for (Eigen::Index v = 0; v < n; ++v) {
             if (!active_[at(static_cast<int>(v))])
@@ -422,6 +572,9 @@ void IkSolver::solveStep(VectorN& step, double postureGain)
         if (!clamped || pass + 1 >= options_.limitPasses)
             break;
     }
+    for (Eigen::Index v = 0; v < n; ++v)
+        held_[at(static_cast<int>(v))] = static_cast<std::int8_t>(
+            active_[at(static_cast<int>(v))] ? 0 : 2 * (angles_[v] + fixed_[v]) > lower_[v] + upper_[v] ? 1 : -1);
     step += fixed_;
 }
 
@@ -437,16 +590,31 @@ IkResult IkSolver::solve(Pose& pose)
     }
     IkResult result;
     VectorN& step = step_;
+    // The last solve's final forward kinematics hold for this one's start when it starts where
+    // that one ended (warm start from the pose it left): the same angles, root and height.
+    const auto same = [](const double* a, const double* b, Eigen::Index count) {
+        return std::memcmp(a, b, static_cast<std::size_t>(count) * sizeof(double)) == 0;
+    };
+    bool known = forwardKnown_ && same(&height, &forwardHeight_, 1) && same(angles_.data(), forwardAngles_.data(), variables_) &&
+                 pose.angles.size() == forwardPose_.size() && same(pose.angles.data(), forwardPose_.data(), pose.angles.size()) &&
+                 (root_.enabled || same(pose.root.data(), forwardRoot_.data(), 16));
+    if (!known)
+        std::fill(held_.begin(), held_.end(), std::int8_t{0});
     for (;;) {
-        forward(pose, height);
+        if (!known)
+            forward(pose, height);
+        known = false;
         result.positionError = 0;
         result.angleError = 0;
         bool within = true;
         for (std::size_t l = 0; l < levels_.size(); ++l)
-            within = levelRows(levels_[l], height, jacobians_[l], errors_[l], result) && within;
+            within = levelRows(levels_[l], height, errors_[l], result) && within;
         result.converged = within;
         if ((within && result.iterations >= options_.minIterations) || result.iterations >= options_.maxIterations)
             break;
+        // The Jacobians only for a step (not for the pose the solve ends in).
+        for (std::size_t l = 0; l < levels_.size(); ++l)
+            levelJacobian(levels_[l], jacobians_[l]);
         // Posture levels (no required task) count less with each iteration of a solve, so that
         // the required tasks settle to their tolerance within the frame; the posture improves
         // from frame to frame.
@@ -464,6 +632,11 @@ IkResult IkSolver::solve(Pose& pose)
         pose.root = root_.standing;
         pose.root.translation().y() += height;
     }
+    forwardKnown_ = true;
+    forwardHeight_ = height;
+    forwardAngles_ = angles_;
+    forwardPose_ = pose.angles;
+    forwardRoot_ = pose.root;
     return result;
 }
 

@@ -113,10 +113,15 @@ private:
     };
 
     void forward(const Pose& pose, double height);
-    // Rows of the level's Jacobian and error; returns whether its required tasks are within
-    // tolerance, and raises the error figures.
-    bool levelRows(const Level& level, double height, MatrixRN& jacobian, VectorR& error, IkResult& result);
+    // The level's error rows; returns whether its required tasks are within tolerance, and
+    // raises the error figures.
+    bool levelRows(const Level& level, double height, VectorR& error, IkResult& result);
+    // The level's Jacobian rows at the pose forward() computed.
+    void levelJacobian(const Level& level, MatrixRN& jacobian) const;
     void solveStep(VectorN& step, double postureGain);
+    // Whether the first level's step with the carried DOFs in would push each further onto
+    // its limit (after the triangular solve L^-1 r of the pass without them).
+    bool carriedIn(const MatrixRN& jacobian, Eigen::Index rows, int carried);
 
     const Skeleton* skeleton_;
     IkOptions options_;
@@ -140,6 +145,7 @@ private:
     std::vector<VectorR> errors_;
     VectorN angles_, lower_, upper_;
     std::vector<std::uint8_t> active_;
+    std::vector<std::int8_t> held_;           // per variable: +1 / -1 on its upper / lower limit after the last step
     std::vector<std::int8_t> dofTurn_;        // per skeleton DOF: +-1..3 for a signed x, y, z axis, 0 another
     std::vector<Eigen::Matrix3d> restRotation_;  // per link
     std::vector<std::uint8_t> restIdentity_;     // per link: whether its rest rotation is the identity
@@ -147,9 +153,19 @@ private:
     MatrixRN projected_;
     MatrixRR gram_, factor_;
     VectorR residual_;
+    std::vector<int> carriedDofs_;            // the variables a step starts without (held_)
+    MatrixRR woodbury_, small_;
+    VectorN carriedStep_;
     VectorN step_, contribution_, fixed_, moved_;
     Eigen::Matrix3d rootRotation_;
     Eigen::Vector3d rootOrigin_;
+    // What the frames above were computed for at the end of the last solve: a solve that starts
+    // there (a warm start from the pose the last one left) does not compute them again.
+    bool forwardKnown_ = false;
+    double forwardHeight_ = 0;
+    VectorN forwardAngles_;
+    Eigen::VectorXd forwardPose_;
+    Eigen::Isometry3d forwardRoot_ = Eigen::Isometry3d::Identity();
 };
 
 }  // namespace somod::runtime::actor
