@@ -482,7 +482,7 @@ void IkSolver::solveStep(VectorN& step, double postureGain)
         if (held)
             carriedDofs_[at(carried++)] = static_cast<int>(v);
     }
-    bool restart = false;
+    bool restart = false, anyFixed = false;
     for (int pass = 0;; ++pass) {
         step.setZero(n);
         Eigen::Index rows = 0;
@@ -496,17 +496,22 @@ void IkSolver::solveStep(VectorN& step, double postureGain)
             for (Eigen::Index i = 0; i < m; ++i)
                 for (Eigen::Index k = 0; k < rows; ++k)
                     projected_.row(i) -= j.row(i).dot(basis_.row(k)) * basis_.row(k);
-            moved_ = step + fixed_;
-            for (Eigen::Index i = 0; i < m; ++i)
-                residual_[i] = errors_[l][i] - j.row(i).dot(moved_.transpose());
+            if (l == 0 && !anyFixed) {
+                residual_.head(m) = errors_[l];  // nothing has moved yet
+            } else {
+                moved_ = step + fixed_;
+                for (Eigen::Index i = 0; i < m; ++i)
+                    residual_[i] = errors_[l][i] - j.row(i).dot(moved_.transpose());
+            }
             if (!levels_[l].required)
                 residual_.head(m) *= postureGain;
+            // The largest entry of a Gram matrix is on its diagonal.
             double largest = 0;
-            for (Eigen::Index i = 0; i < m; ++i)
-                for (Eigen::Index k = 0; k <= i; ++k) {
+            for (Eigen::Index i = 0; i < m; ++i) {
+                for (Eigen::Index k = 0; k <= i; ++k)
                     gram_(i, k) = projected_.row(i).dot(projected_.row(k));
-                    largest = std::max(largest, gram_(i, k));
-                }
+                largest = std::max(largest, gram_(i, i));
+            }
             if (!(largest > 1e-12))
                 continue;  // nothing left to move this level
             // Damping in proportion to the error, up to `damping`: a step never exceeds
@@ -564,6 +569,7 @@ void IkSolver::solveStep(VectorN& step, double postureGain)
             const double next = angles_[v] + step[v];
             if (next > upper_[v] || next < lower_[v]) {
                 fixed_[v] = std::clamp(next, lower_[v], upper_[v]) - angles_[v];
+                anyFixed = true;
                 step[v] = 0;
                 active_[at(static_cast<int>(v))] = 0;
                 clamped = true;
