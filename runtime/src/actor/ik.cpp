@@ -14,6 +14,10 @@ namespace {
 // of the size of a joint's (mm per radian) and damping treats both alike.
 constexpr double rootScale = 500;
 
+// Below this error of the first level (its rows, mm) an iteration may reuse the last step's
+// Jacobian (IkSolver::solveChord).
+constexpr double chordError = 1.0;
+
 std::size_t at(int i) { return static_cast<std::size_t>(i); }
 
 int taskRows(TaskKind kind)
@@ -141,6 +145,7 @@ void IkSolver::configure(std::vector<int> dofs, std::vector<IkTask> tasks, RootH
     }
     active_.assign(at(variables_), 1);
     forwardKnown_ = false;
+    chordReady_ = false;
     held_.assign(at(variables_), 0);
     forwardAngles_.resize(variables_);
     forwardPose_.resize(s.dofCount());
@@ -459,6 +464,37 @@ bool IkSolver::carriedIn(const MatrixRN& j, Eigen::Index m, int carried)
     return true;
 }
 
+bool IkSolver::solveChord(VectorN& step)
+{
+    // Close to the target (the last fraction of a millimetre) a step with the last step's
+    // Jacobian (the chord method) does as well as one with a new Jacobian: its Gram matrix and
+    // DOFs on limits are kept, only the damping follows the error. Not for several levels, nor
+    // when the step would cross a limit or grow large: then a full step.
+    const Level& level = levels_[0];
+    const Eigen::Index m = level.rows, n = variables_;
+    const double error = errors_[0].norm();
+    if (!level.required || !(error < chordError))
+        return false;
+    const double lambda = std::clamp(options_.dampingPerMm * error, 1e-3, options_.damping);
+    factor_.topLeftCorner(m, m) = gram_.topLeftCorner(m, m);
+    factor_.topLeftCorner(m, m).diagonal().array() += lambda * lambda;
+    cholesky(factor_, m);
+    residual_.head(m) = errors_[0];
+    solveLower(factor_, residual_, m);
+    solveLowerTransposed(factor_, residual_, m);
+    step.setZero(n);
+    for (Eigen::Index i = 0; i < m; ++i)
+        step += residual_[i] * projected_.row(i).transpose();
+    const int dofVariables = static_cast<int>(dofs_.size());
+    for (Eigen::Index v = 0; v < n; ++v) {
+        const double limit = v < dofVariables ? options_.maxAngleStep : options_.maxHeightStep / rootScale;
+        const double next = angles_[v] + step[v];
+        if (std::abs(step[v]) > limit || next > upper_[v] || next < lower_[v])
+            return false;
+    }
+    return true;
+}
+
 void IkSolver::solveStep(VectorN& step, double postureGain)
 {
     // Each level is solved in the null space of the levels above it. The row spaces of the
@@ -575,8 +611,11 @@ void IkSolver::solveStep(VectorN& step, double postureGain)
                 clamped = true;
             }
         }
-        if (!clamped || pass + 1 >= options_.limitPasses)
+        if (!clamped || pass + 1 >= options_.limitPasses) {
+            // The last pass's Gram matrix and projected Jacobian hold for its DOFs.
+            chordReady_ = !clamped && levels_.size() == 1;
             break;
+        }
     }
     for (Eigen::Index v = 0; v < n; ++v)
         held_[at(static_cast<int>(v))] = static_cast<std::int8_t>(
@@ -606,6 +645,7 @@ IkResult IkSolver::solve(Pose& pose)
                  (root_.enabled || same(pose.root.data(), forwardRoot_.data(), 16));
     if (!known)
         std::fill(held_.begin(), held_.end(), std::int8_t{0});
+    chordReady_ = false;
     for (;;) {
         if (!known)
             forward(pose, height);
@@ -618,13 +658,15 @@ IkResult IkSolver::solve(Pose& pose)
         result.converged = within;
         if ((within && result.iterations >= options_.minIterations) || result.iterations >= options_.maxIterations)
             break;
-        // The Jacobians only for a step (not for the pose the solve ends in).
-        for (std::size_t l = 0; l < levels_.size(); ++l)
-            levelJacobian(levels_[l], jacobians_[l]);
-        // Posture levels (no required task) count less with each iteration of a solve, so that
-        // the required tasks settle to their tolerance within the frame; the posture improves
-        // from frame to frame.
-        solveStep(step, std::ldexp(1.0, -result.iterations));
+        if (!(chordReady_ && solveChord(step))) {
+            // The Jacobians only for a step (not for the pose the solve ends in).
+            for (std::size_t l = 0; l < levels_.size(); ++l)
+                levelJacobian(levels_[l], jacobians_[l]);
+            // Posture levels (no required task) count less with each iteration of a solve, so
+            // that the required tasks settle to their tolerance within the frame; the posture
+            // improves from frame to frame.
+            solveStep(step, std::ldexp(1.0, -result.iterations));
+        }
         angles_ += step;
         // Rounding must not leave a DOF past its limit.
         angles_ = angles_.cwiseMax(lower_).cwiseMin(upper_);

@@ -119,6 +119,9 @@ private:
     // The level's Jacobian rows at the pose forward() computed.
     void levelJacobian(const Level& level, MatrixRN& jacobian) const;
     void solveStep(VectorN& step, double postureGain);
+    // A step with the last step's Gram matrix (one level, close to the target); false if it
+    // cannot be taken.
+    bool solveChord(VectorN& step);
     // Whether the first level's step with the carried DOFs in would push each further onto
     // its limit (after the triangular solve L^-1 r of the pass without them).
     bool carriedIn(const MatrixRN& jacobian, Eigen::Index rows, int carried);
@@ -162,6 +165,7 @@ private:
     // What the frames above were computed for at the end of the last solve: a solve that starts
     // there (a warm start from the pose the last one left) does not compute them again.
     bool forwardKnown_ = false;
+    bool chordReady_ = false;  // whether gram_ and projected_ hold the last step's, one level
     double forwardHeight_ = 0;
     VectorN forwardAngles_;
     Eigen::VectorXd forwardPose_;
