@@ -119,6 +119,7 @@ endif()
 somod_test(actor_ik_tests unit
   actor/ik_skeleton_test.cpp
   actor/ik_solver_test.cpp
+  actor/ik_tracking_test.cpp
   actor/pushaction_test.cpp
   LIBS somod::runtime somod::formats)
 
