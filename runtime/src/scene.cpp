@@ -308,15 +308,16 @@ void Scene::moveUsers()
     const double seconds = secondsPerFrame();
     const bool fetchUsers = users_.size() > 4096;
     for (std::size_t u = 0; u < users_.size(); ++u) {
-        if (fetchUsers && u + 8 < users_.size()) {
+        if (fetchUsers && u + 16 < users_.size()) {
             // A user that is not busy usually has little to do (a kinematic actor, one line).
-            const auto* ahead = reinterpret_cast<const char*>(users_[u + 8].get());
+            const auto* ahead = reinterpret_cast<const char*>(users_[u + 16].get());
             prefetch(ahead);
-            if (userBusy_[u + 8]) {
+            if (userBusy_[u + 16])
                 prefetch(ahead + 64);
-                prefetch(ahead + 128);
-            }
         }
+        // Then, that line there, what it says the user reads next (a walk's arc lengths).
+        if (fetchUsers && u + 8 < users_.size() && userBusy_[u + 8])
+            users_[u + 8]->prefetchUpdate();
         users_[u]->update(*this, seconds);
         if (userWalks_[u] && !users_[u]->busy()) {
             const auto request = userRequest_[u];

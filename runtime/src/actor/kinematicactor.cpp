@@ -8,7 +8,7 @@
 namespace somod::runtime {
 
 KinematicActor::KinematicActor(std::string name, const Vector& position, double yaw, KinematicActorOptions options)
-    : SmartObjUser(std::move(name)), options_(options), yaw_(yaw), position_(position)
+    : SmartObjUser(std::move(name)), speed_(options.speed), yaw_(yaw), options_(options), position_(position)
 {
 }
 
@@ -89,6 +89,24 @@ void KinematicActor::startWalking()
     upper_ = 0;
     // A NaN would make every later sum NaN, the last one too.
     arcSorted_ = !std::isnan(total_);
+}
+
+void KinematicActor::prefetchUpdate() const
+{
+    switch (activity_) {
+    case Activity::Idle: return;
+    case Activity::Walking:
+        __builtin_prefetch(&arc_[upper_ == 0 ? 0 : upper_ - 1]);
+        __builtin_prefetch(&arc_[std::min<std::size_t>(upper_, samples)]);
+        if (uncheckedCount_ == unchecked) {
+            __builtin_prefetch(&start_);
+            __builtin_prefetch(&endTangent_);
+        }
+        return;
+    case Activity::TurnToPath:
+    case Activity::TurnToTarget:
+    case Activity::Reaching: __builtin_prefetch(&reachFrames_); return;
+    }
 }
 
 // Moves `distance` further along the path, at constant speed by arc length.
@@ -177,7 +195,7 @@ void KinematicActor::update(World& world, double seconds)
             startWalking();
         }
         break;
-    case Activity::Walking: walk(options_.speed * seconds); break;
+    case Activity::Walking: walk(speed_ * seconds); break;
     case Activity::TurnToTarget:
         if (!targetTurn_ || turnTowards(yaw_, targetYaw_, options_.turnRate * seconds)) {
             activity_ = Activity::Idle;

@@ -37,6 +37,9 @@ public:
     void goTo(const Target& target, World& world) override;
     void doGesture(const GestureTask& task, World& world) override;
     void update(World& world, double seconds) override;
+    // Walking, the arc lengths the next look-up starts at (and the path, when the headings are
+    // due a check); turning or reaching, the line with the turns and the reaching phase.
+    void prefetchUpdate() const override;
 
     // Where a hand is now (at rest beside the body, or on its gesture's target).
     Vector hand(Hand hand, const World& world) const;
@@ -55,7 +58,7 @@ private:
 
     enum class Activity : std::uint8_t { Idle, TurnToPath, Walking, TurnToTarget, Reaching };
     static constexpr std::size_t samples = 24;
-    static constexpr std::size_t unchecked = 5;
+    static constexpr std::size_t unchecked = 4;  // the walking line holds four
 
     // While walking, the point and the heading are worked out when read (resolvePose): the
     // point from the path parameter of the last frame; the heading from the tangent of the
@@ -64,8 +67,9 @@ private:
     // out as if every frame had.
     //
     // (Layout: update() reads the activity first, in the object's first cache line with the
-    // base's flags; turning reads the next line; walking reads that one, the one after, and
-    // the arc lengths around its place.)
+    // base's flags and the arc look-up's place; walking reads the next line and the arc
+    // lengths after it; turning and reaching, the line after those. prefetchUpdate() asks
+    // for what the activity reads beyond the first line, from what that line says.)
     Activity activity_ = Activity::Idle;
     bool following_ = false;
     mutable bool positionPending_ = false;
@@ -74,19 +78,20 @@ private:
     mutable std::uint8_t uncheckedCount_ = 0;
     bool approaching_ = false;  // walking closer to reach gesture_
     int reachFrame_ = 0;   // the gesture's reaching phase
-    int reachFrames_ = 0;
-    KinematicActorOptions options_;
-    mutable double yaw_;
-    double targetYaw_ = 0;     // the target: where to face there, if targetTurn_
-    double pathYaw_ = 0;
-    bool targetTurn_ = false;
     std::uint32_t upper_ = 0;  // where the last look-up in arc_ ended
     // The path: a cubic Hermite curve and its arc length at evenly spaced parameters.
+    double speed_;         // options_.speed
     double walked_ = 0;
     double total_ = 0;     // arc_[samples]
     double pathU_ = 0;     // the path parameter of the last frame
     mutable std::array<double, unchecked> uncheckedU_{};  // oldest first
     std::array<double, samples + 1> arc_{};
+    int reachFrames_ = 0;
+    bool targetTurn_ = false;
+    mutable double yaw_;
+    double targetYaw_ = 0;     // the target: where to face there, if targetTurn_
+    double pathYaw_ = 0;
+    KinematicActorOptions options_;
     mutable Vector yawTangent_ = Vector::Zero();
     mutable Vector position_;
     Vector start_ = Vector::Zero(), startTangent_ = Vector::Zero(), end_ = Vector::Zero(), endTangent_ = Vector::Zero();

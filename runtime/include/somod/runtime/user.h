@@ -35,6 +35,10 @@ public:
     virtual void goTo(const Target& target, World& world) = 0;
     virtual void doGesture(const GestureTask& task, World& world) = 0;
     virtual void update(World& world, double seconds) = 0;
+    // Asks for what the next update() reads beyond the object's first cache line to be brought
+    // into the cache (a hint, nothing else); it reads only that first line, which the caller
+    // should have asked for a little before.
+    virtual void prefetchUpdate() const {}
     // Whether the last long instruction is still running.
     bool busy() const { return busy_; }
 
