@@ -270,10 +270,10 @@ void Scene::animateObjects()
     std::size_t stillAnimating = 0;
     const bool fetchInstances = instances_.size() > 2048;
     for (std::size_t k = 0; k < animating_.size(); ++k) {
+        if (fetchInstances && k + 16 < animating_.size())
+            prefetch(&instances_[animating_[k + 16]]);
         if (fetchInstances && k + 8 < animating_.size())
-            prefetch(&instances_[animating_[k + 8]]);
-        if (fetchInstances && k + 4 < animating_.size())
-            instances_[animating_[k + 4]].prefetchMotion();
+            instances_[animating_[k + 8]].prefetchMotion();
         const auto index = animating_[k];
         auto& instance = instances_[index];
         if (instance.animating()) {
