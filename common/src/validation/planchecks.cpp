@@ -1,3 +1,4 @@
+#include <span>
 #include <vector>
 
 #include "context.h"
@@ -55,7 +56,7 @@ private:
     const Instruction* firstPrivate_ = nullptr;
     const Instruction* firstObjectControl_ = nullptr;
     // The plan's block errors (planblocks.h), reported as the checker reaches each one.
-    std::vector<PlanBlocks::Error> blockErrors_ = matchBlocks(behavior_.plan).errors;
+    std::vector<PlanBlocks::Error> blockErrors_;
     std::size_t nextBlockError_ = 0;
 };
 
@@ -64,14 +65,18 @@ void PlanChecker::check()
     if (behavior_.plan.empty())
         context_.warning(behavior_.location, subject(FeatureKind::Behavior, index_),
                          "behavior " + inQuotes(behavior_.name) + " has no instructions");
+    // The catalog entries first, for the blocks (and for the later checks: nothing runs
+    // after the sink is full, so the specs of a plan left unchecked are never read).
     const auto& catalog = Catalog::instance();
+    const auto start = context_.specs.size();
+    for (const auto& instruction : behavior_.plan)
+        context_.specs.push_back(catalog.find(instruction.name));
+    const std::span<const InstructionSpec* const> specs(context_.specs.data() + start, behavior_.plan.size());
+    blockErrors_ = blockErrors(specs);
     for (std::uint32_t at = 0; at < behavior_.plan.size(); ++at) {
         if (context_.stopped())
             return;
-        const auto& instruction = behavior_.plan[at];
-        const InstructionSpec* spec = catalog.find(instruction.name);
-        context_.specs.push_back(spec);
-        this->instruction(instruction, spec);
+        this->instruction(behavior_.plan[at], specs[at]);
         blocks(at);
     }
     // Markers may stand anywhere in a plan, so the type is known only now.

@@ -8,6 +8,8 @@
 
 namespace somod {
 
+struct InstructionSpec;
+
 // The If, ElseIf, Else and EndIf blocks of a plan, matched in one place for the validator,
 // the interpreter and the behavior editor.
 struct PlanBlocks {
@@ -39,5 +41,8 @@ struct PlanBlocks {
 
 // Matches the blocks of `plan`; names the catalog does not know are plain instructions.
 PlanBlocks matchBlocks(std::span<const Instruction> plan);
+// The errors of matchBlocks() for a plan whose instructions' catalog entries (null for a name
+// the catalog does not know) are already looked up, without the branches and depths.
+std::vector<PlanBlocks::Error> blockErrors(std::span<const InstructionSpec* const> specs);
 
 }  // namespace somod
