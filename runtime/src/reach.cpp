@@ -37,13 +37,14 @@ Vector handReach(const ArmReach& arm, const Vector& shoulder, const Vector& targ
 std::optional<Target> approach(const ArmReach& arm, const Vector& position, double yaw, Hand hand,
                                const Vector& target)
 {
-    if ((target - shoulder(arm, position, yaw, hand, target)).norm() <= arm.length)
+    const Vector from = shoulder(arm, position, yaw, hand, target);
+    if ((target - from).norm() <= arm.length)
         return std::nullopt;
     const Vector across(target.x() - position.x(), 0, target.z() - position.z());
     const double away = across.norm();
     // Facing the target from `ahead` of its foot, the shoulder is `shoulderSide` beside the
-    // line to it and `rise` below it.
-    const double rise = target.y() - (position.y() + arm.shoulderHeight - kneeFlexion(arm, position.y(), target.y()));
+    // line to it and `rise` below it (an approach stays on this level: the same height).
+    const double rise = target.y() - from.y();
     const double reach = comfortableShare * arm.length;
     const double square = reach * reach - arm.shoulderSide * arm.shoulderSide - rise * rise;
     const double ahead = std::max(nearestMm, square > 0 ? std::sqrt(square) : 0.0);
