@@ -1,18 +1,16 @@
 #include "somod/common/nametable.h"
 
-#include <algorithm>
-
 #include "somod/common/numbers.h"
 
 namespace somod {
 
 NameTable::NameTable(const SmartObject& object)
 {
-    // The records are sized first (for every feature, at most): the names' views point into them.
+    // The text block is sized first: the names' views point into it.
     std::size_t size = 0;
     const auto count = [&size](const auto& features) {
         for (const auto& feature : features)
-            size += headerWords + (feature.name.size() + 3) / 4;
+            size += feature.name.size();
     };
     count(object.parts);
     count(object.actions);
@@ -22,7 +20,7 @@ NameTable::NameTable(const SmartObject& object)
     count(object.variables);
     count(object.behaviors);
     count(object.stateMachines);
-    records_.reserve(size);
+    text_.reserve(size);
     addAll(FeatureKind::Part, object.parts);
     addAll(FeatureKind::Action, object.actions);
     addAll(FeatureKind::Command, object.commands);
@@ -61,58 +59,58 @@ void NameTable::addAll(FeatureKind kind, const std::vector<Feature>& features)
         const auto hash = hashName(name);
         for (auto slot = hash & mask;; slot = (slot + 1) & mask) {
             auto& s = table.slots[slot];
-            if (s.record == 0) {
-                const auto at = records_.size();
-                s = {hash, static_cast<std::uint32_t>(at + 1)};
-                records_.insert(records_.end(), {index, noShared, static_cast<std::uint32_t>(name.size())});
-                records_.resize(records_.size() + (name.size() + 3) / 4);
-                std::copy(name.begin(), name.end(), reinterpret_cast<char*>(records_.data() + at + headerWords));
-                table.names.push_back(nameOf(records_.data() + at));
+            if (s.entry == 0) {
+                s = {hash, static_cast<std::uint32_t>(table.entries.size() + 1)};
+                const Entry added{static_cast<std::uint32_t>(text_.size()), static_cast<std::uint32_t>(name.size()),
+                                  index, noShared};
+                text_.insert(text_.end(), name.begin(), name.end());
+                table.entries.push_back(added);
+                table.names.push_back(nameOf(added));
                 break;
             }
-            std::uint32_t* existing = records_.data() + s.record - 1;
+            auto& existing = table.entries[s.entry - 1];
             if (s.hash != hash || nameOf(existing) != name)
                 continue;
-            if (existing[sharedWord] == noShared) {
-                existing[sharedWord] = static_cast<std::uint32_t>(shared_.size());
-                shared_.push_back({existing[firstWord]});
+            if (existing.shared == noShared) {
+                existing.shared = static_cast<std::uint32_t>(shared_.size());
+                shared_.push_back({existing.first});
             }
-            shared_[existing[sharedWord]].push_back(index);
+            shared_[existing.shared].push_back(index);
             break;
         }
     }
 }
 
-const std::uint32_t* NameTable::record(FeatureKind kind, std::string_view name) const
+const NameTable::Entry* NameTable::entry(FeatureKind kind, std::string_view name) const
 {
     const auto& table = tables_[static_cast<std::size_t>(kind)];
     const auto mask = table.slots.size() - 1;
     const auto hash = hashName(name);
     for (auto slot = hash & mask;; slot = (slot + 1) & mask) {
         const auto& s = table.slots[slot];
-        if (s.record == 0)
+        if (s.entry == 0)
             return nullptr;
-        if (s.hash == hash && nameOf(records_.data() + s.record - 1) == name)
-            return records_.data() + s.record - 1;
+        if (s.hash == hash && nameOf(table.entries[s.entry - 1]) == name)
+            return &table.entries[s.entry - 1];
     }
 }
 
 std::span<const std::uint32_t> NameTable::findAll(FeatureKind kind, std::string_view name) const
 {
-    const std::uint32_t* found = record(kind, name);
+    const Entry* found = entry(kind, name);
     if (!found)
         return {};
-    if (found[sharedWord] == noShared)
-        return {found + firstWord, 1};
-    return shared_[found[sharedWord]];
+    if (found->shared == noShared)
+        return {&found->first, 1};
+    return shared_[found->shared];
 }
 
 std::optional<std::uint32_t> NameTable::find(FeatureKind kind, std::string_view name) const
 {
-    const std::uint32_t* found = record(kind, name);
+    const Entry* found = entry(kind, name);
     if (!found)
         return std::nullopt;
-    return found[firstWord];
+    return found->first;
 }
 
 const std::vector<std::string_view>& NameTable::names(FeatureKind kind) const

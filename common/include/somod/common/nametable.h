@@ -32,39 +32,36 @@ public:
     std::string_view indexed(FeatureKind kind, std::string_view name, double index, std::string& buffer) const;
 
 private:
-    // One distinct name is one record in `records_`: its first feature, the index of the list
-    // of all its features in `shared_` when several share the name (position slots, command
-    // lines), its length, then the name itself (padded to whole words). The slot of a name
-    // leads to its record, and the record holds everything a lookup reads after the slot:
-    // one dependent cache miss after the slot's, where separate entries and a separate block
-    // of names were two.
+    // One distinct name: its first feature, and when several features share the name
+    // (position slots, command lines) the list of all of them in `shared_`.
+    struct Entry {
+        std::uint32_t offset = 0;  // of the name in `text_`
+        std::uint32_t length = 0;
+        std::uint32_t first = 0;
+        std::uint32_t shared = noShared;
+    };
     static constexpr std::uint32_t noShared = UINT32_MAX;
-    static constexpr std::uint32_t firstWord = 0;
-    static constexpr std::uint32_t sharedWord = 1;
-    static constexpr std::uint32_t lengthWord = 2;
-    static constexpr std::uint32_t headerWords = 3;
-    // An open-addressing table of one kind: slots hold a name's hash and the offset of its
-    // record + 1 (0 is empty).
+    // An open-addressing table of one kind: slots hold a name's hash and its entry + 1
+    // (0 is empty). The names are copied into one block of text, so that a lookup touches
+    // the table's few compact arrays and not the features spread over the object's memory.
     struct Slot {
         std::uint32_t hash = 0;
-        std::uint32_t record = 0;
+        std::uint32_t entry = 0;
     };
     struct Table {
         std::vector<Slot> slots;
+        std::vector<Entry> entries;
         std::vector<std::string_view> names;
     };
 
     template <typename Feature>
     void addAll(FeatureKind kind, const std::vector<Feature>& features);
-    const std::uint32_t* record(FeatureKind kind, std::string_view name) const;
-    static std::string_view nameOf(const std::uint32_t* record)
-    {
-        return {reinterpret_cast<const char*>(record + headerWords), record[lengthWord]};
-    }
+    const Entry* entry(FeatureKind kind, std::string_view name) const;
+    std::string_view nameOf(const Entry& entry) const { return {text_.data() + entry.offset, entry.length}; }
 
     std::array<Table, featureKindCount> tables_;
     std::vector<std::vector<std::uint32_t>> shared_;
-    std::vector<std::uint32_t> records_;
+    std::vector<char> text_;
 };
 
 }  // namespace somod
