@@ -32,28 +32,15 @@ set_target_properties(somod_editor PROPERTIES AUTOMOC ON)
 target_include_directories(somod_editor PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/editor)
 target_link_libraries(somod_editor PUBLIC somod::formats Qt6::Widgets PRIVATE Eigen3::Eigen somod::options)
 
-# The 3D view (modeler/view, docs/view.md): Qt3D in the main window, with the model's transforms (common).
-find_package(Qt6 6.4 REQUIRED COMPONENTS 3DCore 3DRender 3DExtras)
+# The 3D view (modeler/view, docs/view.md): Qt3D in the main window, drawn with the drawing library
+# somod shares with soview (runtime/view).
 target_sources(somod_editor PRIVATE
   view/manipulator.cpp
-  view/objectscene.cpp
   view/objectview.cpp
   view/objectviewedits.cpp
-  view/orbitcamera.cpp
-  view/partgeometry.cpp
-  view/picking.cpp
-  view/qt3dmeshes.cpp
-  view/rendermesh.cpp
-  view/shading.cpp
-  view/shapes.cpp
-  view/viewmath.cpp
 )
 target_include_directories(somod_editor PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/view)
-target_link_libraries(somod_editor PUBLIC Qt6::3DCore Qt6::3DRender Qt6::3DExtras)
-if(TARGET somod::geometry)
-  target_link_libraries(somod_editor PRIVATE somod::geometry)
-  target_compile_definitions(somod_editor PRIVATE SOMOD_VIEW_HAS_GEOMETRY)
-endif()
+target_link_libraries(somod_editor PUBLIC somod::view)
 
 add_executable(somod app/main.cpp)
 set_target_properties(somod PROPERTIES AUTOMOC ON)

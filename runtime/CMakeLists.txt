@@ -31,6 +31,10 @@ somod_install_headers()
 if(SOMOD_BUILD_SOTOOL)
   add_subdirectory(sotool)
 endif()
+if(SOMOD_BUILD_GUI)
+  add_subdirectory(view)
+  add_subdirectory(viewer)
+endif()
 
 # The test actor (issue 4; docs/actor.md): the body from a BVH and its joint mapping, the walk,
 # hand shapes, the resources folder, the articulated actor.

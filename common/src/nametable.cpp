@@ -51,14 +51,14 @@ void NameTable::addAll(FeatureKind kind, const std::vector<Feature>& features)
     std::size_t capacity = 16;
     while (capacity < features.size() * 2)
         capacity *= 2;
-    table.slots.assign(capacity, {});
+    table.buckets.assign(capacity, {});
     const auto mask = capacity - 1;
     for (std::size_t i = 0; i < features.size(); ++i) {
         const std::string_view name = features[i].name;
         const auto index = static_cast<std::uint32_t>(i);
         const auto hash = hashName(name);
         for (auto slot = hash & mask;; slot = (slot + 1) & mask) {
-            auto& s = table.slots[slot];
+            auto& s = table.buckets[slot];
             if (s.entry == 0) {
                 s = {hash, static_cast<std::uint32_t>(table.entries.size() + 1)};
                 const Entry added{static_cast<std::uint32_t>(text_.size()), static_cast<std::uint32_t>(name.size()),
@@ -84,10 +84,10 @@ void NameTable::addAll(FeatureKind kind, const std::vector<Feature>& features)
 const NameTable::Entry* NameTable::entry(FeatureKind kind, std::string_view name) const
 {
     const auto& table = tables_[static_cast<std::size_t>(kind)];
-    const auto mask = table.slots.size() - 1;
+    const auto mask = table.buckets.size() - 1;
     const auto hash = hashName(name);
     for (auto slot = hash & mask;; slot = (slot + 1) & mask) {
-        const auto& s = table.slots[slot];
+        const auto& s = table.buckets[slot];
         if (s.entry == 0)
             return nullptr;
         if (s.hash == hash && nameOf(table.entries[s.entry - 1]) == name)

@@ -5,44 +5,28 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
-#include <QEventLoop>
 #include <QHBoxLayout>
 #include <QKeyEvent>
 #include <QLabel>
 #include <QMouseEvent>
 #include <QPainter>
 #include <QSlider>
-#include <QSurfaceFormat>
-#include <QTimer>
 #include <QToolBar>
 #include <QToolButton>
 #include <QVBoxLayout>
 #include <QWheelEvent>
-#include <Qt3DCore/QEntity>
-#include <Qt3DCore/QTransform>
 #include <Qt3DExtras/Qt3DWindow>
-#include <Qt3DRender/QCamera>
-#include <Qt3DRender/QCameraSelector>
-#include <Qt3DRender/QClearBuffers>
-#include <Qt3DRender/QDirectionalLight>
-#include <Qt3DRender/QLayer>
-#include <Qt3DRender/QLayerFilter>
-#include <Qt3DRender/QRenderCapture>
-#include <Qt3DRender/QRenderSettings>
-#include <Qt3DRender/QRenderSurfaceSelector>
-#include <Qt3DRender/QViewport>
 
 #include <utility>
 
 #include "document.h"
 #include "qt3dmeshes.h"
+#include "viewwindow.h"
 
 namespace somod::view {
 namespace {
 
-constexpr float orbitDegreesPerPixel = 0.4f;
 constexpr int sliderSteps = 1000;
-constexpr int defaultSamples = 4;
 
 bool shownInView(FeatureKind kind)
 {
@@ -71,43 +55,15 @@ QString name(const std::string& text)
 ObjectView::ObjectView(QWidget* parent) : QWidget(parent), geometry_(makePartGeometry())
 {
     setObjectName("objectView");
-    // Qt 6.4's RHI renderer gives captures upside down under Mesa; the OpenGL one does not.
-    if (qEnvironmentVariableIsEmpty("QT3D_RENDERER"))
-        qputenv("QT3D_RENDERER", "opengl");
-    window_ = new Qt3DExtras::Qt3DWindow;
-    // Qt3DWindow asks for 8 samples; software OpenGL (Mesa's llvmpipe) pays for each of them on
-    // every pixel. SOMOD_VIEW_SAMPLES overrides (0: no multisampling).
-    QSurfaceFormat format = window_->format();
-    format.setSamples(qEnvironmentVariableIsSet("SOMOD_VIEW_SAMPLES") ? qEnvironmentVariableIntValue("SOMOD_VIEW_SAMPLES")
-                                                                        : defaultSamples);
-    window_->setFormat(format);
-    container_ = QWidget::createWindowContainer(window_, this);
+    view_ = std::make_unique<ViewWindow>();
+    container_ = QWidget::createWindowContainer(view_->window(), this);
     container_->setObjectName("objectViewWindow");
     container_->setFocusPolicy(Qt::StrongFocus);
     container_->setMinimumSize(200, 150);
-    window_->installEventFilter(this);
+    view_->window()->installEventFilter(this);
 
-    root_ = new Qt3DCore::QEntity;
-    overlay_ = new Qt3DRender::QLayer(root_);
-    overlay_->setRecursive(true);
-    qtCamera_ = window_->camera();
-    createFrameGraph();
-
-    makeLinesEntity(floorGrid(4000, 100), root_);
-    makeLinesEntity(axes(600), root_);
-    // A light from the camera and one from above, so that no face is black.
-    auto* lights = new Qt3DCore::QEntity(root_);
-    headLight_ = new Qt3DRender::QDirectionalLight(lights);
-    headLight_->setIntensity(0.8f);
-    auto* skyLight = new Qt3DRender::QDirectionalLight(lights);
-    skyLight->setWorldDirection({0.3f, -1, -0.2f});
-    skyLight->setIntensity(0.45f);
-    lights->addComponent(headLight_);
-    lights->addComponent(skyLight);
-
-    scene_ = std::make_unique<ObjectScene>(root_, *geometry_);
-    manipulator_ = std::make_unique<Manipulator>(root_, overlay_);
-    window_->setRootEntity(root_);
+    scene_ = std::make_unique<ObjectScene>(view_->root(), *geometry_);
+    manipulator_ = std::make_unique<Manipulator>(view_->root(), view_->overlay());
 
     createActions();
     auto* layout = new QVBoxLayout(this);
@@ -120,34 +76,12 @@ ObjectView::ObjectView(QWidget* parent) : QWidget(parent), geometry_(makePartGeo
 
 ObjectView::~ObjectView()
 {
-    window_->removeEventFilter(this);
+    view_->window()->removeEventFilter(this);
 }
 
-void ObjectView::createFrameGraph()
+Qt3DCore::QEntity* ObjectView::rootEntity() const
 {
-    // The window's surface and camera; the scene, then the handles over it, and the capture
-    // last (a capture reads the frame as the branch it ends leaves it).
-    auto* surface = new Qt3DRender::QRenderSurfaceSelector;
-    surface->setSurface(window_);
-    auto* viewport = new Qt3DRender::QViewport(surface);
-    auto* cameraSelector = new Qt3DRender::QCameraSelector(viewport);
-    cameraSelector->setCamera(qtCamera_);
-    // One pass clears and draws the scene; a second clears the depth and draws the handles
-    // over it (with no handles shown it clears nothing: a full-screen clear costs much under
-    // software OpenGL).
-    auto* clear = new Qt3DRender::QClearBuffers(cameraSelector);
-    clear->setBuffers(Qt3DRender::QClearBuffers::ColorDepthBuffer);
-    clear->setClearColor(QColor(236, 238, 242));
-    auto* sceneFilter = new Qt3DRender::QLayerFilter(clear);
-    sceneFilter->addLayer(overlay_);
-    sceneFilter->setFilterMode(Qt3DRender::QLayerFilter::DiscardAnyMatchingLayers);
-    auto* overlayFilter = new Qt3DRender::QLayerFilter(cameraSelector);
-    overlayFilter->addLayer(overlay_);
-    overlayFilter->setFilterMode(Qt3DRender::QLayerFilter::AcceptAnyMatchingLayers);
-    overlayClear_ = new Qt3DRender::QClearBuffers(overlayFilter);
-    overlayClear_->setBuffers(Qt3DRender::QClearBuffers::None);
-    capture_ = new Qt3DRender::QRenderCapture(overlayClear_);
-    window_->setActiveFrameGraph(surface);
+    return view_->root();
 }
 
 void ObjectView::createActions()
@@ -288,7 +222,7 @@ QList<QAction*> ObjectView::viewActions() const
 
 QWindow* ObjectView::renderWindow() const
 {
-    return window_;
+    return view_->window();
 }
 
 void ObjectView::setDocument(editor::Document* document)
@@ -314,7 +248,7 @@ void ObjectView::rebuild()
         return;
     }
     scene_->rebuild(document_->object(), document_->fileName());
-    frameStale_ = true;
+    view_->markChanged();
     shownShapes_ = shapesOf(document_->object());
     const auto& warnings = scene_->warnings();
     warningLabel_->setText(warnings.isEmpty() ? QString() : tr(" %n part(s) not shown as modeled", nullptr,
@@ -431,17 +365,7 @@ void ObjectView::frameSelection()
 
 void ObjectView::updateCamera()
 {
-    camera_.viewport = window_->size().isEmpty() ? QSizeF(800, 600) : QSizeF(window_->size());
-    qtCamera_->lens()->setPerspectiveProjection(camera_.fieldOfView,
-                                                float(camera_.viewport.width() / camera_.viewport.height()),
-                                                camera_.nearPlane(), camera_.farPlane());
-    qtCamera_->setPosition(camera_.eye());
-    qtCamera_->setViewCenter(camera_.target);
-    qtCamera_->setUpVector(camera_.up());
-    frameStale_ = true;
-    // The head light comes from over the viewer's shoulder.
-    const QVector3D forward = (camera_.target - camera_.eye()).normalized();
-    headLight_->setWorldDirection((forward + QVector3D(0, -0.4f, 0)).normalized());
+    view_->applyCamera(camera_);
     updateManipulator();
 }
 
@@ -453,7 +377,7 @@ QPointF ObjectView::project(const QVector3D& point) const
 void ObjectView::updateManipulator()
 {
     const SceneItem* item = selection_ ? scene_->find(*selection_) : nullptr;
-    overlayClear_->setBuffers(item ? Qt3DRender::QClearBuffers::DepthBuffer : Qt3DRender::QClearBuffers::None);
+    view_->setOverlayOverScene(item != nullptr);
     if (!item) {
         manipulator_->hide();
         return;
@@ -467,20 +391,19 @@ void ObjectView::updateManipulator()
 
 bool ObjectView::eventFilter(QObject* watched, QEvent* event)
 {
-    if (watched != window_)
+    if (watched != view_->window())
         return QWidget::eventFilter(watched, event);
     switch (event->type()) {
     case QEvent::MouseButtonPress: mousePress(static_cast<QMouseEvent*>(event)); return true;
     case QEvent::MouseMove: mouseMove(static_cast<QMouseEvent*>(event)); return true;
     case QEvent::MouseButtonRelease: mouseRelease(static_cast<QMouseEvent*>(event)); return true;
     case QEvent::Wheel: {
-        const auto* wheel = static_cast<QWheelEvent*>(event);
-        camera_.zoom(std::pow(0.9f, float(wheel->angleDelta().y()) / 120.f));
+        CameraDrag::wheel(*static_cast<QWheelEvent*>(event), camera_);
         updateCamera();
         return true;
     }
     case QEvent::Resize:
-        if (framePending_ && !window_->size().isEmpty()) {
+        if (framePending_ && !view_->window()->size().isEmpty()) {
             framePending_ = false;
             frameAll();
         }
@@ -499,7 +422,7 @@ bool ObjectView::eventFilter(QObject* watched, QEvent* event)
             }
         if (key->key() == Qt::Key_Escape && manipulator_->dragging()) {
             manipulator_->endDrag();
-            drag_ = Drag::None;
+            handleDrag_ = false;
             replace();
             return true;
         }
@@ -514,49 +437,35 @@ void ObjectView::mousePress(QMouseEvent* event)
 {
     framePending_ = false;
     container_->setFocus();
-    pressPoint_ = lastPoint_ = event->position();
-    moved_ = false;
     if (event->button() == Qt::LeftButton && !(event->modifiers() & Qt::ShiftModifier)) {
         if (const auto axis = manipulator_->handleAt(camera_, event->position())) {
             manipulator_->beginDrag(*axis, camera_, event->position());
-            drag_ = Drag::Handle;
+            handleDrag_ = true;
             return;
         }
-        drag_ = Drag::Orbit;
-    } else if (event->button() == Qt::MiddleButton || event->button() == Qt::LeftButton) {
-        drag_ = Drag::Pan;
-    } else if (event->button() == Qt::RightButton) {
-        drag_ = Drag::Zoom;
     }
+    cameraDrag_.press(*event);
 }
 
 void ObjectView::mouseMove(QMouseEvent* event)
 {
-    const QPointF delta = event->position() - lastPoint_;
-    lastPoint_ = event->position();
-    if ((event->position() - pressPoint_).manhattanLength() > 3)
-        moved_ = true;
-    switch (drag_) {
-    case Drag::None: return;
-    case Drag::Orbit: camera_.orbit(-float(delta.x()) * orbitDegreesPerPixel, float(delta.y()) * orbitDegreesPerPixel); break;
-    case Drag::Pan: camera_.pan(delta); break;
-    case Drag::Zoom: camera_.zoom(std::pow(1.01f, float(delta.y()))); break;
-    case Drag::Handle: showDrag(manipulator_->drag(camera_, event->position())); return;
+    if (handleDrag_) {
+        showDrag(manipulator_->drag(camera_, event->position()));
+        return;
     }
-    updateCamera();
+    if (cameraDrag_.move(event->position(), camera_))
+        updateCamera();
 }
 
 void ObjectView::mouseRelease(QMouseEvent* event)
 {
-    const Drag drag = drag_;
-    drag_ = Drag::None;
-    if (drag == Drag::Handle) {
+    if (std::exchange(handleDrag_, false)) {
         const Displacement step = manipulator_->drag(camera_, event->position());
         manipulator_->endDrag();
         commit(step);
         return;
     }
-    if (drag != Drag::Orbit || moved_)
+    if (cameraDrag_.release() != CameraDrag::Mode::Orbit || !cameraDrag_.clicked())
         return;
     // A click: the feature under the mouse.
     QVector3D origin, direction;
@@ -570,19 +479,7 @@ void ObjectView::mouseRelease(QMouseEvent* event)
 
 QImage ObjectView::capture(int timeoutMs)
 {
-    // The frame under way when entities come or the camera moves may not show it yet: then
-    // the second frame is the one that does.
-    if (std::exchange(frameStale_, false))
-        capture(timeoutMs);
-    auto* reply = capture_->requestCapture();
-    QEventLoop loop;
-    connect(reply, &Qt3DRender::QRenderCaptureReply::completed, &loop, &QEventLoop::quit);
-    QTimer::singleShot(timeoutMs, &loop, &QEventLoop::quit);
-    if (!reply->isComplete())
-        loop.exec();
-    QImage image = reply->isComplete() ? reply->image() : QImage();
-    delete reply;
-    return image;
+    return view_->capture(timeoutMs);
 }
 
 QImage ObjectView::grabWithView(QWidget* top)

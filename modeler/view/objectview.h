@@ -7,10 +7,12 @@
 #include <optional>
 #include <vector>
 
+#include "cameradrag.h"
 #include "manipulator.h"
 #include "objectscene.h"
 #include "orbitcamera.h"
 #include "partgeometry.h"
+#include "viewwindow.h"
 
 class QAction;
 class QActionGroup;
@@ -24,16 +26,6 @@ class QWindow;
 namespace Qt3DCore {
 class QEntity;
 }
-namespace Qt3DExtras {
-class Qt3DWindow;
-}
-namespace Qt3DRender {
-class QCamera;
-class QClearBuffers;
-class QDirectionalLight;
-class QLayer;
-class QRenderCapture;
-}  // namespace Qt3DRender
 
 namespace somod::editor {
 class Document;
@@ -71,7 +63,7 @@ public:
     QPointF project(const QVector3D& point) const;
 
     ObjectScene& scene() { return *scene_; }
-    Qt3DCore::QEntity* rootEntity() const { return root_; }
+    Qt3DCore::QEntity* rootEntity() const;
     Manipulator& manipulator() { return *manipulator_; }
     QList<QAction*> viewActions() const;
     QAction* defineActionAction() const { return defineAction_; }
@@ -102,7 +94,6 @@ protected:
 private:
     void createActions();
     QWidget* createToolBar();
-    void createFrameGraph();
     void documentChanged(const editor::ChangeEvent& event);
     void rebuild();
     void replace();
@@ -120,14 +111,8 @@ private:
     std::optional<int> selectedCommand() const;
 
     QPointer<editor::Document> document_;
-    Qt3DExtras::Qt3DWindow* window_ = nullptr;
+    std::unique_ptr<ViewWindow> view_;
     QWidget* container_ = nullptr;
-    Qt3DCore::QEntity* root_ = nullptr;
-    Qt3DRender::QCamera* qtCamera_ = nullptr;
-    Qt3DRender::QDirectionalLight* headLight_ = nullptr;
-    Qt3DRender::QLayer* overlay_ = nullptr;
-    Qt3DRender::QRenderCapture* capture_ = nullptr;
-    Qt3DRender::QClearBuffers* overlayClear_ = nullptr;
     std::unique_ptr<PartGeometry> geometry_;
     std::unique_ptr<ObjectScene> scene_;
     std::unique_ptr<Manipulator> manipulator_;
@@ -137,13 +122,9 @@ private:
     int selectedIndex_ = -1;
 
     // The mouse: what the press began.
-    enum class Drag { None, Orbit, Pan, Zoom, Handle };
-    Drag drag_ = Drag::None;
-    QPointF pressPoint_;
-    QPointF lastPoint_;
-    bool moved_ = false;
+    CameraDrag cameraDrag_;
+    bool handleDrag_ = false;  // a manipulator's handle is being dragged
     bool framePending_ = false;
-    bool frameStale_ = true;  // entities or the camera changed since the last capture
 
     // The action being defined: the displacements so far, shown but not in the document.
     std::vector<Displacement> definedSteps_;

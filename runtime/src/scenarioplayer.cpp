@@ -179,14 +179,20 @@ void ScenarioPlayer::issueDueRequests()
 void ScenarioPlayer::play(std::optional<std::int64_t> frames)
 {
     const auto limit = frames.value_or(scenario_.frames);
-    while (scene_->frame() < limit) {
-        issueDueRequests();
-        scene_->step();
-        const bool allIssued = std::none_of(issued_.begin(), issued_.end(), [](std::uint32_t r) { return r == none; });
-        if (allIssued && scene_->idle())
-            break;
-    }
+    while (scene_->frame() < limit && !finished_)
+        advance();
 }
+
+void ScenarioPlayer::advance()
+{
+    if (finished_)
+        return;
+    issueDueRequests();
+    scene_->step();
+    const bool allIssued = std::none_of(issued_.begin(), issued_.end(), [](std::uint32_t r) { return r == none; });
+    finished_ = allIssued && scene_->idle();
+}
+
 
 std::string ScenarioPlayer::finalState() const
 {

@@ -67,3 +67,27 @@ if(SOMOD_ICONS_PYTHON)
            COMMAND ${SOMOD_ICONS_PYTHON} ${PROJECT_SOURCE_DIR}/resources/icons/make_icons.py --check)
   set_tests_properties(Desktop.TheIconsAreRenderedFromTheSvg PROPERTIES LABELS unit SKIP_RETURN_CODE 77)
 endif()
+
+# soview, the runtime viewer (docs/soview.md): its window driven as a person would.
+somod_gui_test(soview_test soview_test.cpp)
+target_link_libraries(soview_test PRIVATE somod_viewer)
+# Its headless command line: the final state byte for byte sotool play's, and bad files exit 1 with
+# their diagnostics (soview_cli.cmake).
+set(soview_run -DSOVIEW=$<TARGET_FILE:soview> -DXVFB_RUN=${SOMOD_XVFB_RUN})
+add_test(NAME gui.soview.FinalStateIsSotoolPlays
+         COMMAND ${CMAKE_COMMAND} -DMODE=same ${soview_run} -DSOTOOL=$<TARGET_FILE:sotool>
+                 -DSCENARIO=${PROJECT_SOURCE_DIR}/tests/scenarios/computer_floppy.json -DOUT=${CMAKE_BINARY_DIR}/screenshots
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/soview_cli.cmake)
+add_test(NAME gui.soview.AMalformedScenarioExitsOne
+         COMMAND ${CMAKE_COMMAND} -DMODE=bad ${soview_run}
+                 -DSCENARIO=${CMAKE_CURRENT_SOURCE_DIR}/data/bad_scenario.json
+                 "-DEXPECT=bad_scenario.json:3:13: error: \"frames\" must be a finite number, found a string"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/soview_cli.cmake)
+add_test(NAME gui.soview.AnInvalidObjectExitsOne
+         COMMAND ${CMAKE_COMMAND} -DMODE=bad ${soview_run}
+                 -DSCENARIO=${PROJECT_SOURCE_DIR}/tests/invalid/01-command-unknown-part.so
+                 "-DEXPECT=01-command-unknown-part.so:21:18: error: command 'open_1' names no part 'drawer2'"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/soview_cli.cmake)
+set_tests_properties(gui.soview.FinalStateIsSotoolPlays gui.soview.AMalformedScenarioExitsOne
+                     gui.soview.AnInvalidObjectExitsOne PROPERTIES LABELS gui TIMEOUT 300
+                     ENVIRONMENT "XDG_RUNTIME_DIR=/tmp/somod-xdg-runtime;QT_LOGGING_RULES=qt.qpa.*=false")

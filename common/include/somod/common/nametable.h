@@ -49,7 +49,7 @@ private:
         std::uint32_t entry = 0;
     };
     struct Table {
-        std::vector<Slot> slots;
+        std::vector<Slot> buckets;  // not "slots", which Qt defines as a macro
         std::vector<Entry> entries;
         std::vector<std::string_view> names;
     };

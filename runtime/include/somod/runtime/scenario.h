@@ -71,10 +71,17 @@ public:
     bool load(DiagnosticSink& sink);
     // Plays at most `frames` frames (the scenario's own count when not given).
     void play(std::optional<std::int64_t> frames = std::nullopt);
+    // Plays one frame (a viewer's pace) unless finished: every request made and ended, and only
+    // object control left. play() is advance() until finished or at the frame limit.
+    void advance();
+    bool finished() const { return finished_; }
 
     // The final state as one JSON object (SPEC.md section 7).
     std::string finalState() const;
     const Scene& scene() const { return *scene_; }
+    // The scene to go on with once the scenario is finished (a viewer's requests of its own).
+    Scene& scene() { return *scene_; }
+    const Scenario& scenario() const { return scenario_; }
     std::uint32_t requestId(std::size_t scenarioRequest) const { return issued_[scenarioRequest]; }
 
 private:
@@ -87,6 +94,7 @@ private:
     std::vector<std::uint32_t> users_;      // by scenario actor
     std::vector<std::uint32_t> issued_;     // scene request of each scenario request, or none
     Actors actors_ = Actors::Kinematic;
+    bool finished_ = false;
     std::filesystem::path resources_;
 };
 

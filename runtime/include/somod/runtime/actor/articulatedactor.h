@@ -71,6 +71,7 @@ public:
     // The skeleton's posture now (world), and the gestures' hand frame of a side (0 left).
     const actor::Pose& pose() const { return pose_; }
     const actor::Skeleton& skeleton() const { return kit_->model->body.skeleton; }
+    const ActorKit& kit() const { return *kit_; }
     Eigen::Isometry3d handFrame(int side) const;
     bool following() const { return following_; }
     bool walking() const { return activity_ == Activity::Walking; }

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <QColor>
+#include <QMatrix4x4>
 #include <QVector3D>
 #include <cstdint>
 #include <memory>
@@ -19,6 +20,8 @@ struct Bounds {
     QVector3D center() const { return (min + max) * 0.5f; }
     QVector3D size() const { return max - min; }
     float radius() const { return empty ? 0.f : size().length() * 0.5f; }
+    // The box around this one's eight corners through `transform` (empty stays empty).
+    Bounds mapped(const QMatrix4x4& transform) const;
 };
 
 // Triangles ready for the GPU: three floats a position and a normal per vertex, three indices

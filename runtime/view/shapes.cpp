@@ -68,6 +68,26 @@ MeshBuilder& MeshBuilder::cylinder(const QVector3D& from, const QVector3D& to, f
     return *this;
 }
 
+MeshBuilder& MeshBuilder::sphere(const QVector3D& center, float radius, int rings)
+{
+    const int around = 2 * rings;
+    const auto point = [&](int i, int j) {
+        const float polar = float(M_PI) * float(i) / float(rings);
+        const float azimuth = 2 * float(M_PI) * float(j) / float(around);
+        return QVector3D(std::sin(polar) * std::cos(azimuth), std::cos(polar), std::sin(polar) * std::sin(azimuth));
+    };
+    for (int i = 0; i < rings; ++i)
+        for (int j = 0; j < around; ++j) {
+            const QVector3D a = point(i, j), b = point(i + 1, j), c = point(i + 1, j + 1), d = point(i, j + 1);
+            const QVector3D n = (a + b + c + d).normalized();
+            if (i > 0)
+                triangle(center + a * radius, center + d * radius, center + c * radius, n);
+            if (i < rings - 1)
+                triangle(center + a * radius, center + c * radius, center + b * radius, n);
+        }
+    return *this;
+}
+
 MeshBuilder& MeshBuilder::torus(const QVector3D& center, const QVector3D& axis, float radius, float tube, int segments)
 {
     const QVector3D a = axis.normalized();

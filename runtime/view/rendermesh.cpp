@@ -48,4 +48,12 @@ SharedShape makeShape(std::vector<RenderMesh> meshes)
     return shape;
 }
 
+Bounds Bounds::mapped(const QMatrix4x4& transform) const
+{
+    Bounds b;
+    for (int c = 0; !empty && c < 8; ++c)
+        b.add(transform.map(QVector3D(c & 1 ? max.x() : min.x(), c & 2 ? max.y() : min.y(), c & 4 ? max.z() : min.z())));
+    return b;
+}
+
 }  // namespace somod::view

@@ -5,8 +5,6 @@
 #include <Qt3DCore/QTransform>
 #include <Qt3DRender/QEffect>
 #include <Qt3DRender/QGeometryRenderer>
-#include <Qt3DRender/QMaterial>
-#include <Qt3DRender/QParameter>
 
 #include "picking.h"
 #include "qt3dmeshes.h"
@@ -24,7 +22,8 @@ const QColor seatColor(110, 140, 205);
 
 }  // namespace
 
-ObjectScene::ObjectScene(Qt3DCore::QEntity* root, PartGeometry& geometry) : root_(root), geometry_(geometry)
+ObjectScene::ObjectScene(Qt3DCore::QEntity* root, PartGeometry& geometry, bool handles)
+    : root_(root), handles_(handles), geometry_(geometry)
 {
     arrow_ = makeShape(arrowMesh(400, positionColor));
     effect_ = makeShadedEffect(40, QColor(40, 40, 40), root_);
@@ -46,11 +45,6 @@ void ObjectScene::setPlacements(const std::vector<QMatrix4x4>& placements)
         out += 16;
     }
     instanceBuffer_->setData(data);
-}
-
-QColor SceneItem::colorOf(std::size_t piece) const
-{
-    return diffuse[piece]->value().value<QColor>();
 }
 
 ObjectScene::~ObjectScene() = default;
@@ -93,19 +87,11 @@ void ObjectScene::add(const ItemId& id, const SharedShape& shape)
         auto* piece = item.entity;
         if (shape->meshes.size() > 1)
             piece = new Qt3DCore::QEntity(item.entity);
-        // A material of its own (materials shared between entities left all but the first
-        // entity undrawn with Qt 6.4's OpenGL renderer) on the shared effect (shading.h).
-        auto* material = new Qt3DRender::QMaterial(piece);
-        material->setEffect(effect_);
-        item.diffuse.push_back(new Qt3DRender::QParameter(QStringLiteral("kd"), QColor(), material));
-        item.ambient.push_back(new Qt3DRender::QParameter(QStringLiteral("ka"), QColor(), material));
-        material->addParameter(item.diffuse.back());
-        material->addParameter(item.ambient.back());
+        item.colors.push_back(addShadedMaterial(piece, effect_, mesh->color));
         // Positions and gestures are the edited object's: only its first copy shows them.
         auto* renderer = rendererOf(mesh);
         renderer->setInstanceCount(id.kind == FeatureKind::Part ? int(placements_.size()) : 1);
         piece->addComponent(renderer);
-        piece->addComponent(material);
         item.pieces.push_back(piece);
     }
     applyColor(item, false);
@@ -127,9 +113,9 @@ void ObjectScene::rebuild(const SmartObject& object, const QString& objectFile, 
     }
     for (std::size_t i = 0; i < object.parts.size(); ++i)
         add({FeatureKind::Part, int(i)}, partShapes[i]);
-    for (std::size_t i = 0; i < object.positions.size(); ++i)
+    for (std::size_t i = 0; handles_ && i < object.positions.size(); ++i)
         add({FeatureKind::Position, int(i)}, arrow_);
-    for (std::size_t i = 0; i < object.gestures.size(); ++i)
+    for (std::size_t i = 0; handles_ && i < object.gestures.size(); ++i)
         add({FeatureKind::Gesture, int(i)}, gestureShape(object.gestures[i]));
     // Renderers of meshes no longer shown go (the cache holds the last reference).
     for (auto it = renderers_.begin(); it != renderers_.end();) {
@@ -172,6 +158,17 @@ void ObjectScene::place(const SmartObject& object, const std::vector<QMatrix4x4>
     }
 }
 
+void ObjectScene::placeParts(const std::vector<QMatrix4x4>& worlds)
+{
+    for (auto& item : items_) {
+        const auto i = std::size_t(item.id.index);
+        if (item.id.kind == FeatureKind::Part && i < worlds.size()) {
+            item.world = worlds[i];
+            item.transform->setMatrix(item.world);
+        }
+    }
+}
+
 void ObjectScene::preview(const ItemId& id, const QMatrix4x4& world)
 {
     for (auto& item : items_)
@@ -183,15 +180,14 @@ void ObjectScene::preview(const ItemId& id, const QMatrix4x4& world)
 
 void ObjectScene::applyColor(SceneItem& item, bool highlighted)
 {
-    for (std::size_t m = 0; m < item.diffuse.size(); ++m) {
+    for (std::size_t m = 0; m < item.colors.size(); ++m) {
         const QColor own = item.shape->meshes[m]->color;
         // The selection keeps a trace of its own colour, so that a part's materials still read.
         const QColor base = highlighted ? QColor::fromRgbF(0.6f * highlightColor().redF() + 0.4f * own.redF(),
                                                            0.6f * highlightColor().greenF() + 0.4f * own.greenF(),
                                                            0.6f * highlightColor().blueF() + 0.4f * own.blueF())
                                         : own;
-        item.diffuse[m]->setValue(base);
-        item.ambient[m]->setValue(QColor::fromRgbF(base.redF() * 0.35f, base.greenF() * 0.35f, base.blueF() * 0.35f));
+        item.colors[m].set(base);
     }
 }
 
@@ -212,15 +208,18 @@ const SceneItem* ObjectScene::find(const ItemId& id) const
 
 std::optional<ItemId> ObjectScene::pick(const QVector3D& origin, const QVector3D& direction) const
 {
-    std::optional<ItemId> best;
-    float nearest = 0;
+    const auto nearest = hit(origin, direction);
+    return nearest ? std::optional<ItemId>(nearest->first) : std::nullopt;
+}
+
+std::optional<std::pair<ItemId, float>> ObjectScene::hit(const QVector3D& origin, const QVector3D& direction) const
+{
+    std::optional<std::pair<ItemId, float>> best;
     for (const auto& item : items_) {
         for (const auto& mesh : item.shape->meshes) {
-            const auto hit = intersect(*mesh, item.world, origin, direction);
-            if (hit && (!best || *hit < nearest)) {
-                best = item.id;
-                nearest = *hit;
-            }
+            const auto distance = intersect(*mesh, item.world, origin, direction);
+            if (distance && (!best || *distance < best->second))
+                best = std::pair{item.id, *distance};
         }
     }
     return best;
@@ -228,15 +227,7 @@ std::optional<ItemId> ObjectScene::pick(const QVector3D& origin, const QVector3D
 
 Bounds ObjectScene::bounds(const SceneItem& item, const QMatrix4x4& copy) const
 {
-    Bounds b;
-    const auto& m = item.shape->bounds;
-    if (m.empty)
-        return b;
-    const QMatrix4x4 world = copy * item.world;
-    for (int c = 0; c < 8; ++c)
-        b.add(world.map(QVector3D(c & 1 ? m.max.x() : m.min.x(), c & 2 ? m.max.y() : m.min.y(),
-                                  c & 4 ? m.max.z() : m.min.z())));
-    return b;
+    return item.shape->bounds.mapped(copy * item.world);
 }
 
 Bounds ObjectScene::bounds() const

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Core>
+
 #include "somod/common/smartobject.h"
 
 namespace somod::view {
@@ -12,6 +14,8 @@ namespace somod::view {
 // The file convention (row vectors, translation in the last row; common/matrix.h) to Qt's
 // column vectors and back, through the model's conversion (somod/common/transform.h), which the runtime uses too.
 QMatrix4x4 toQt(const Matrix4& m);
+// The runtime's transforms (Eigen, column vectors; an Affine's or an Isometry's matrix()) to Qt's.
+QMatrix4x4 toQtMatrix(const Eigen::Matrix4d& matrix);
 Matrix4 toMatrix4(const QMatrix4x4& m);
 inline QVector3D toQt(const Vec3& v) { return {float(v[0]), float(v[1]), float(v[2])}; }
 inline Vec3 toVec3(const QVector3D& v) { return {double(v.x()), double(v.y()), double(v.z())}; }

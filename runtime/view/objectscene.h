@@ -10,6 +10,7 @@
 
 #include "partgeometry.h"
 #include "rendermesh.h"
+#include "shading.h"
 #include "somod/common/smartobject.h"
 
 namespace Qt3DCore {
@@ -20,7 +21,6 @@ class QTransform;
 namespace Qt3DRender {
 class QEffect;
 class QGeometryRenderer;
-class QParameter;
 }  // namespace Qt3DRender
 
 namespace somod::view {
@@ -42,9 +42,8 @@ struct SceneItem {
     Qt3DCore::QTransform* transform = nullptr;
     std::vector<Qt3DCore::QEntity*> pieces;               // one per mesh of the shape
     // Each piece's colour: its material's Phong parameters (the effect is shared).
-    std::vector<Qt3DRender::QParameter*> diffuse;
-    std::vector<Qt3DRender::QParameter*> ambient;
-    QColor colorOf(std::size_t piece) const;
+    std::vector<ShadedColor> colors;
+    QColor colorOf(std::size_t piece) const { return colors[piece].color(); }
 };
 
 // The Qt3D entities of a smart object: parts in their hierarchy with their matrices and
@@ -52,7 +51,9 @@ struct SceneItem {
 // feature highlighted. Rebuilt when features come and go, re-placed when they change.
 class ObjectScene {
 public:
-    ObjectScene(Qt3DCore::QEntity* root, PartGeometry& geometry);
+    // `handles`: whether positions and gestures are drawn (the designer's handles; a simulation
+    // shows only the parts).
+    ObjectScene(Qt3DCore::QEntity* root, PartGeometry& geometry, bool handles = true);
     ~ObjectScene();
     ObjectScene(const ObjectScene&) = delete;
     ObjectScene& operator=(const ObjectScene&) = delete;
@@ -63,6 +64,9 @@ public:
     void rebuild(const SmartObject& object, const QString& objectFile, const std::vector<QMatrix4x4>& placements = {{}});
     // Only the matrices; `motions` moves parts (a previewed command, partWorlds).
     void place(const SmartObject& object, const std::vector<QMatrix4x4>& motions = {});
+    // Every part at its own world matrix (a simulation's instance: its placement times the
+    // part's displacement times its rest matrix); the first copy only.
+    void placeParts(const std::vector<QMatrix4x4>& worlds);
     // Draws one item elsewhere until the next place() (a drag in progress).
     void preview(const ItemId& id, const QMatrix4x4& world);
 
@@ -74,6 +78,8 @@ public:
     const SceneItem* find(const ItemId& id) const;
     // The nearest item of the first copy along a ray, if any.
     std::optional<ItemId> pick(const QVector3D& origin, const QVector3D& direction) const;
+    // The same with the distance along the ray to the hit.
+    std::optional<std::pair<ItemId, float>> hit(const QVector3D& origin, const QVector3D& direction) const;
     // Of every copy; of one item's first copy, or of its copy at placement `copy` relative to the first.
     Bounds bounds() const;
     Bounds bounds(const SceneItem& item, const QMatrix4x4& copy = {}) const;
@@ -89,6 +95,7 @@ private:
     void applyColor(SceneItem& item, bool highlighted);
 
     Qt3DCore::QEntity* root_;
+    bool handles_;
     Qt3DCore::QEntity* itemsRoot_ = nullptr;
     // Every item's effect (a Phong material of its own per entity would bring twenty nodes:
     // effect, techniques, passes, shaders).

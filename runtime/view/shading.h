@@ -3,11 +3,13 @@
 #include <QColor>
 
 namespace Qt3DCore {
+class QEntity;
 class QNode;
-}
+}  // namespace Qt3DCore
 namespace Qt3DRender {
 class QEffect;
-}
+class QParameter;
+}  // namespace Qt3DRender
 
 namespace somod::view {
 
@@ -21,6 +23,18 @@ namespace somod::view {
 // instancePlacementAttributes): a renderer drawn with an instance count draws one copy of
 // its entity at each placement.
 Qt3DRender::QEffect* makeShadedEffect(float shininess, const QColor& specular, Qt3DCore::QNode* parent);
+
+// The colours of one entity drawn with the shaded effect: its material's two parameters.
+struct ShadedColor {
+    Qt3DRender::QParameter* diffuse = nullptr;
+    Qt3DRender::QParameter* ambient = nullptr;
+    // The diffuse colour, and a third of it as the ambient one.
+    void set(const QColor& color) const;
+    QColor color() const;
+};
+// Gives `entity` a material of its own on `effect` (materials shared between entities left all
+// but the first entity undrawn with Qt 6.4's OpenGL renderer), coloured `color`.
+ShadedColor addShadedMaterial(Qt3DCore::QEntity* entity, Qt3DRender::QEffect* effect, const QColor& color);
 
 // The names of the four columns of the per-instance placement matrix.
 inline constexpr const char* instancePlacementAttributes[4] = {"placementColumn0", "placementColumn1",

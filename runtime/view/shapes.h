@@ -14,6 +14,8 @@ public:
     MeshBuilder& box(const QVector3D& min, const QVector3D& max, const QMatrix4x4& transform = {});
     // A cylinder of `radius` from `from` to `to` with `sides` faces (a cone when `toRadius` is 0).
     MeshBuilder& cylinder(const QVector3D& from, const QVector3D& to, float radius, float toRadius, int sides = 12);
+    // A sphere of `radius` about `center`, `rings` bands from pole to pole (a joint of an actor).
+    MeshBuilder& sphere(const QVector3D& center, float radius, int rings = 6);
     // A flat ring in the plane through `center` normal to `axis`.
     MeshBuilder& torus(const QVector3D& center, const QVector3D& axis, float radius, float tube, int segments = 48);
     RenderMesh build(const QColor& color) const;

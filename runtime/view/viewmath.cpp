@@ -6,22 +6,18 @@
 #include "somod/common/transform.h"
 
 namespace somod::view {
-namespace {
-
-QMatrix4x4 fromAffine(const Affine& affine)
+QMatrix4x4 toQtMatrix(const Eigen::Matrix4d& matrix)
 {
     QMatrix4x4 m;
     for (int r = 0; r < 4; ++r)
         for (int c = 0; c < 4; ++c)
-            m(r, c) = float(affine.matrix()(r, c));
+            m(r, c) = float(matrix(r, c));
     return m;
 }
 
-}  // namespace
-
 QMatrix4x4 toQt(const Matrix4& m)
 {
-    return fromAffine(toAffine(m));
+    return toQtMatrix(toAffine(m).matrix());
 }
 
 Matrix4 toMatrix4(const QMatrix4x4& m)
@@ -111,7 +107,7 @@ std::vector<QMatrix4x4> commandMotions(const SmartObject& object, const std::str
         for (std::size_t p = 0; action && p < object.parts.size(); ++p)
             if (object.parts[p].name == line.part) {
                 const double t = line.ini + s * (line.end - line.ini);
-                motions[p] = fromAffine(ActionMotion(*action).at(t)) * motions[p];
+                motions[p] = toQtMatrix(ActionMotion(*action).at(t).matrix()) * motions[p];
             }
     }
     return motions;
@@ -186,7 +182,7 @@ Affine restWorld(const SmartObject& object, int part)
 
 QMatrix4x4 Displacement::matrix() const
 {
-    return fromAffine(affineOf(*this));
+    return toQtMatrix(affineOf(*this).matrix());
 }
 
 Matrix4 displacedPartMatrix(const SmartObject& object, int part, const std::vector<Displacement>& steps)

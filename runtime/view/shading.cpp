@@ -1,7 +1,9 @@
 #include "shading.h"
 
+#include <Qt3DCore/QEntity>
 #include <Qt3DRender/QEffect>
 #include <Qt3DRender/QGraphicsApiFilter>
+#include <Qt3DRender/QMaterial>
 #include <Qt3DRender/QParameter>
 #include <Qt3DRender/QRenderPass>
 #include <Qt3DRender/QShaderProgram>
@@ -108,6 +110,30 @@ Qt3DRender::QEffect* makeShadedEffect(float shininess, const QColor& specular, Q
     effect->addParameter(new QParameter(QStringLiteral("shininess"), shininess, effect));
     effect->addParameter(new QParameter(QStringLiteral("ks"), specular, effect));
     return effect;
+}
+
+void ShadedColor::set(const QColor& color) const
+{
+    diffuse->setValue(color);
+    ambient->setValue(QColor::fromRgbF(color.redF() * 0.35f, color.greenF() * 0.35f, color.blueF() * 0.35f));
+}
+
+QColor ShadedColor::color() const
+{
+    return diffuse->value().value<QColor>();
+}
+
+ShadedColor addShadedMaterial(Qt3DCore::QEntity* entity, Qt3DRender::QEffect* effect, const QColor& color)
+{
+    auto* material = new Qt3DRender::QMaterial(entity);
+    material->setEffect(effect);
+    const ShadedColor shaded{new Qt3DRender::QParameter(QStringLiteral("kd"), QColor(), material),
+                             new Qt3DRender::QParameter(QStringLiteral("ka"), QColor(), material)};
+    material->addParameter(shaded.diffuse);
+    material->addParameter(shaded.ambient);
+    entity->addComponent(material);
+    shaded.set(color);
+    return shaded;
 }
 
 }  // namespace somod::view

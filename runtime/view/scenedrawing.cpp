@@ -1,0 +1,82 @@
+#include "scenedrawing.h"
+
+#include <Qt3DCore/QBuffer>
+#include <Qt3DCore/QEntity>
+
+#include "shading.h"
+#include "somod/runtime/scene.h"
+#include "viewmath.h"
+
+namespace somod::view {
+
+SceneDrawing::SceneDrawing(Qt3DCore::QEntity* root, PartGeometry& geometry)
+    : root_(root), geometry_(geometry), effect_(makeShadedEffect(40, QColor(40, 40, 40), root)),
+      identityPlacement_(new Qt3DCore::QBuffer(root))
+{
+    const QMatrix4x4 identity;
+    identityPlacement_->setData(QByteArray(reinterpret_cast<const char*>(identity.constData()), 16 * sizeof(float)));
+}
+
+SceneDrawing::~SceneDrawing() = default;
+
+void SceneDrawing::rebuild(const runtime::Scene& scene)
+{
+    objects_.clear();
+    rest_.clear();
+    actors_.clear();
+    warnings_.clear();
+    for (std::size_t i = 0; i < scene.instanceCount(); ++i) {
+        const auto& instance = scene.instance(std::uint32_t(i));
+        const auto& model = instance.definition().model();
+        auto drawn = std::make_unique<ObjectScene>(root_, geometry_, false);
+        drawn->rebuild(model, QString::fromStdString(instance.definition().fileName()));
+        for (const auto& warning : drawn->warnings())
+            warnings_ << QString("%1: %2").arg(QString::fromStdString(instance.name()), warning);
+        objects_.push_back(std::move(drawn));
+        rest_.push_back(partWorlds(model));
+    }
+    update(scene);
+}
+
+void SceneDrawing::update(const runtime::Scene& scene)
+{
+    std::vector<QMatrix4x4> worlds;
+    for (std::size_t i = 0; i < objects_.size(); ++i) {
+        worlds.clear();
+        for (std::size_t p = 0; p < rest_[i].size(); ++p)
+            worlds.push_back(toQtMatrix(scene.partFrame(std::uint32_t(i), std::uint32_t(p)).matrix()) * rest_[i][p]);
+        objects_[i]->placeParts(worlds);
+    }
+    while (actors_.size() < scene.userCount())
+        actors_.push_back(
+            std::make_unique<ActorFigure>(scene.user(std::uint32_t(actors_.size())), root_, effect_, identityPlacement_));
+    for (std::size_t u = 0; u < actors_.size(); ++u)
+        actors_[u]->update(scene.user(std::uint32_t(u)), scene);
+}
+
+Bounds SceneDrawing::bounds() const
+{
+    Bounds b;
+    for (const auto& object : objects_)
+        for (const auto& item : object->items())
+            b.add(object->bounds(item));
+    for (const auto& actor : actors_)
+        b.add(actor->bounds());
+    return b;
+}
+
+std::optional<std::size_t> SceneDrawing::pickInstance(const QVector3D& origin, const QVector3D& direction) const
+{
+    std::optional<std::size_t> best;
+    float nearest = 0;
+    for (std::size_t i = 0; i < objects_.size(); ++i) {
+        const auto hit = objects_[i]->hit(origin, direction);
+        if (hit && (!best || hit->second < nearest)) {
+            best = i;
+            nearest = hit->second;
+        }
+    }
+    return best;
+}
+
+}  // namespace somod::view

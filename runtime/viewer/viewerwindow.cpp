@@ -1,0 +1,372 @@
+#include "viewerwindow.h"
+
+#include <QAction>
+#include <QComboBox>
+#include <QDockWidget>
+#include <QHeaderView>
+#include <QKeyEvent>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMouseEvent>
+#include <QPainter>
+#include <QTimer>
+#include <QToolBar>
+#include <QTreeWidget>
+#include <QVBoxLayout>
+#include <QWheelEvent>
+#include <Qt3DExtras/Qt3DWindow>
+
+#include "partgeometry.h"
+#include "scenedrawing.h"
+#include "somod/runtime/scenario.h"
+#include "viewersession.h"
+#include "viewwindow.h"
+
+namespace somod::viewer {
+namespace {
+
+constexpr double speeds[] = {0.25, 0.5, 1, 2, 4};
+
+QString text(std::string_view s)
+{
+    return QString::fromUtf8(s.data(), qsizetype(s.size()));
+}
+
+}  // namespace
+
+ViewerWindow::ViewerWindow(QWidget* parent) : QMainWindow(parent), geometry_(view::makePartGeometry())
+{
+    setObjectName("soview");
+    setWindowTitle("soview");
+    view_ = std::make_unique<view::ViewWindow>();
+    container_ = QWidget::createWindowContainer(view_->window(), this);
+    container_->setObjectName("viewerWindow");
+    container_->setFocusPolicy(Qt::StrongFocus);
+    container_->setMinimumSize(320, 240);
+    setCentralWidget(container_);
+    view_->window()->installEventFilter(this);
+    drawing_ = std::make_unique<view::SceneDrawing>(view_->root(), *geometry_);
+
+    timer_ = new QTimer(this);
+    connect(timer_, &QTimer::timeout, this, &ViewerWindow::stepFrame);
+    createToolBar();
+    createPanel();
+    setStandardView(view::OrbitCamera::Standard::Iso);
+}
+
+ViewerWindow::~ViewerWindow()
+{
+    view_->window()->removeEventFilter(this);
+}
+
+void ViewerWindow::createToolBar()
+{
+    auto* bar = addToolBar("Playback");
+    bar->setObjectName("playback");
+    playAction_ = bar->addAction("Play");
+    playAction_->setObjectName("play");
+    playAction_->setCheckable(true);
+    playAction_->setShortcut(Qt::Key_Space);
+    connect(playAction_, &QAction::toggled, this, [this](bool on) { on ? play() : pause(); });
+    stepAction_ = bar->addAction("Step");
+    stepAction_->setObjectName("step");
+    stepAction_->setShortcut(Qt::Key_Period);
+    stepAction_->setToolTip("One frame (.)");
+    connect(stepAction_, &QAction::triggered, this, [this] {
+        pause();
+        stepFrame();
+    });
+    speedBox_ = new QComboBox(bar);
+    speedBox_->setObjectName("speed");
+    for (const double s : speeds)
+        speedBox_->addItem(QString("%1x").arg(s), s);
+    speedBox_->setCurrentIndex(2);
+    connect(speedBox_, &QComboBox::currentIndexChanged, this,
+            [this](int index) { setSpeed(speedBox_->itemData(index).toDouble()); });
+    bar->addWidget(new QLabel(" Speed ", bar));
+    bar->addWidget(speedBox_);
+    frameLabel_ = new QLabel(bar);
+    frameLabel_->setObjectName("frame");
+    frameLabel_->setMinimumWidth(230);
+    bar->addWidget(new QLabel("  ", bar));
+    bar->addWidget(frameLabel_);
+
+    auto* camera = addToolBar("Camera");
+    camera->setObjectName("camera");
+    auto* viewMenu = menuBar()->addMenu("&View");
+    const std::pair<const char*, view::OrbitCamera::Standard> presets[] = {
+        {"Front", view::OrbitCamera::Standard::Front}, {"Side", view::OrbitCamera::Standard::Right},
+        {"Top", view::OrbitCamera::Standard::Top}, {"Iso", view::OrbitCamera::Standard::Iso}};
+    int key = Qt::Key_1;
+    for (const auto& [name, standard] : presets) {
+        auto* action = camera->addAction(name);
+        action->setShortcut(QKeySequence(key++));
+        connect(action, &QAction::triggered, this, [this, standard = standard] { setStandardView(standard); });
+        viewMenu->addAction(action);
+    }
+    auto* frame = camera->addAction("Frame all");
+    frame->setShortcut(Qt::Key_F);
+    connect(frame, &QAction::triggered, this, &ViewerWindow::frameAll);
+    viewMenu->addAction(frame);
+    followBox_ = new QComboBox(camera);
+    followBox_->setObjectName("follow");
+    connect(followBox_, &QComboBox::activated, this, [this](int index) { follow(index - 1); });
+    camera->addWidget(new QLabel(" Camera ", camera));
+    camera->addWidget(followBox_);
+    for (auto* action : {playAction_, stepAction_})
+        viewMenu->addAction(action);
+}
+
+void ViewerWindow::createPanel()
+{
+    auto* dock = new QDockWidget("Simulation", this);
+    dock->setObjectName("simulationPanel");
+    auto* panel = new QWidget(dock);
+    auto* layout = new QVBoxLayout(panel);
+    requests_ = new QTreeWidget(panel);
+    requests_->setObjectName("requests");
+    requests_->setHeaderLabels({"Request", "Actor", "Object", "Interaction", "State"});
+    requests_->setRootIsDecorated(false);
+    requests_->header()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    variables_ = new QTreeWidget(panel);
+    variables_->setObjectName("variables");
+    variables_->setHeaderLabels({"Object / variable", "Value"});
+    variables_->header()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    layout->addWidget(new QLabel("Requests", panel));
+    layout->addWidget(requests_, 1);
+    layout->addWidget(new QLabel("Variables", panel));
+    layout->addWidget(variables_, 1);
+    dock->setWidget(panel);
+    addDockWidget(Qt::RightDockWidgetArea, dock);
+    resizeDocks({dock}, {380}, Qt::Horizontal);
+}
+
+bool ViewerWindow::open(const std::vector<std::filesystem::path>& files, std::vector<Diagnostic>& diagnostics)
+{
+    auto player = openForViewing(files, diagnostics);
+    if (!player)
+        return false;
+    pause();
+    player_ = std::move(player);
+    requests_->clear();
+    variables_->clear();
+    drawing_->rebuild(player_->scene());
+    view_->markChanged();
+    setWindowTitle(QString("%1 - soview").arg(QString::fromStdString(files.front().filename().string())));
+    rebuildFollowList();
+    frameAll();
+    showFrame();
+    return true;
+}
+
+void ViewerWindow::rebuildFollowList()
+{
+    followBox_->clear();
+    followBox_->addItem("free");
+    for (std::size_t u = 0; u < player_->scene().userCount(); ++u)
+        followBox_->addItem(QString("follow %1").arg(QString::fromStdString(player_->scene().user(std::uint32_t(u)).name())));
+    followed_ = -1;
+}
+
+void ViewerWindow::play()
+{
+    if (!player_)
+        return;
+    setSpeed(speed_);
+    timer_->start();
+    const QSignalBlocker block(playAction_);
+    playAction_->setChecked(true);
+    playAction_->setText("Pause");
+}
+
+void ViewerWindow::pause()
+{
+    timer_->stop();
+    const QSignalBlocker block(playAction_);
+    playAction_->setChecked(false);
+    playAction_->setText("Play");
+}
+
+bool ViewerWindow::playing() const
+{
+    return timer_->isActive();
+}
+
+void ViewerWindow::setSpeed(double factor)
+{
+    speed_ = factor;
+    const double fps = player_ ? 1 / player_->scene().secondsPerFrame() : 25;
+    timer_->setInterval(int(std::lround(1000 / (fps * factor))));
+    for (int i = 0; i < speedBox_->count(); ++i)
+        if (speedBox_->itemData(i).toDouble() == factor) {
+            const QSignalBlocker block(speedBox_);
+            speedBox_->setCurrentIndex(i);
+        }
+}
+
+void ViewerWindow::stepFrame()
+{
+    if (!player_)
+        return;
+    if (player_->finished())
+        player_->scene().step();
+    else
+        player_->advance();
+    showFrame();
+}
+
+void ViewerWindow::playHeadless(std::int64_t frames)
+{
+    while (player_ && !player_->finished() && player_->scene().frame() < frames)
+        player_->advance();
+    showFrame();
+}
+
+void ViewerWindow::showFrame()
+{
+    const auto& scene = player_->scene();
+    drawing_->update(scene);
+    if (followed_ >= 0 && std::size_t(followed_) < drawing_->actorCount()) {
+        camera_.target = drawing_->actor(std::size_t(followed_)).head() + followOffset_;
+        updateCamera();
+    }
+    view_->markChanged();
+    frameLabel_->setText(QString("frame %1  (%2 s)%3")
+                             .arg(scene.frame())
+                             .arg(double(scene.frame()) * scene.secondsPerFrame(), 0, 'f', 2)
+                             .arg(player_->finished() ? "  finished" : ""));
+    updatePanel();
+    emit frameShown(scene.frame());
+}
+
+void ViewerWindow::updatePanel()
+{
+    const auto& scene = player_->scene();
+    while (requests_->topLevelItemCount() < int(scene.requestCount()))
+        new QTreeWidgetItem(requests_);
+    for (std::uint32_t r = 0; r < scene.requestCount(); ++r) {
+        const auto& state = scene.requestState(r);
+        auto* item = requests_->topLevelItem(int(r));
+        item->setText(0, QString::number(r));
+        item->setText(1, state.user ? QString::fromStdString(scene.user(*state.user).name()) : QString("(none)"));
+        if (state.instance != runtime::none) {
+            const auto& instance = scene.instance(state.instance);
+            item->setText(2, QString::fromStdString(instance.name()));
+            item->setText(3, text(instance.definition().behaviors()[state.behavior].name));
+        } else {
+            item->setText(2, "");
+            item->setText(3, "walk");
+        }
+        QString status = text(runtime::toString(state.status));
+        if (!state.reason.empty())
+            status += ": " + QString::fromStdString(state.reason);
+        item->setText(4, status);
+    }
+    if (variables_->topLevelItemCount() != int(scene.instanceCount())) {
+        variables_->clear();
+        for (std::uint32_t i = 0; i < scene.instanceCount(); ++i) {
+            auto* object = new QTreeWidgetItem(variables_, {QString::fromStdString(scene.instance(i).name())});
+            for (const auto& variable : scene.instance(i).definition().model().variables)
+                new QTreeWidgetItem(object, {QString::fromStdString(variable.name)});
+            object->setExpanded(true);
+        }
+    }
+    for (std::uint32_t i = 0; i < scene.instanceCount(); ++i) {
+        auto* object = variables_->topLevelItem(int(i));
+        const auto& values = scene.instance(i).variables;
+        for (int v = 0; v < object->childCount() && std::size_t(v) < values.size(); ++v)
+            object->child(v)->setText(1, QString::number(values[std::size_t(v)], 'g', 6));
+    }
+}
+
+void ViewerWindow::follow(int actor)
+{
+    followed_ = actor;
+    if (actor >= 0 && std::size_t(actor) < drawing_->actorCount())
+        followOffset_ = QVector3D(0, -600, 0);
+    const QSignalBlocker block(followBox_);
+    followBox_->setCurrentIndex(actor + 1);
+    showFrame();
+}
+
+void ViewerWindow::setStandardView(view::OrbitCamera::Standard standard)
+{
+    camera_.setStandard(standard);
+    updateCamera();
+}
+
+void ViewerWindow::frameAll()
+{
+    auto bounds = drawing_->bounds();
+    if (bounds.empty) {
+        bounds.add({-1000, 0, -1000});
+        bounds.add({1000, 1800, 1000});
+    }
+    camera_.frame(bounds);
+    updateCamera();
+}
+
+void ViewerWindow::updateCamera()
+{
+    view_->applyCamera(camera_);
+}
+
+QImage ViewerWindow::capture()
+{
+    return view_->capture();
+}
+
+QImage ViewerWindow::grabWithView()
+{
+    QImage shot = grab().toImage();
+    const QImage scene = capture();
+    if (!scene.isNull()) {
+        QPainter painter(&shot);
+        painter.drawImage(QRect(container_->mapTo(this, QPoint(0, 0)), container_->size()), scene);
+    }
+    return shot;
+}
+
+QWindow* ViewerWindow::renderWindow() const
+{
+    return view_->window();
+}
+
+bool ViewerWindow::eventFilter(QObject* watched, QEvent* event)
+{
+    if (watched != view_->window())
+        return QMainWindow::eventFilter(watched, event);
+    switch (event->type()) {
+    case QEvent::MouseButtonPress:
+        container_->setFocus();
+        cameraDrag_.press(*static_cast<QMouseEvent*>(event));
+        return true;
+    case QEvent::MouseMove:
+        if (cameraDrag_.move(static_cast<QMouseEvent*>(event)->position(), camera_)) {
+            if (followed_ >= 0)
+                followOffset_ = camera_.target - drawing_->actor(std::size_t(followed_)).head();
+            updateCamera();
+        }
+        return true;
+    case QEvent::MouseButtonRelease: cameraDrag_.release(); return true;
+    case QEvent::Wheel:
+        view::CameraDrag::wheel(*static_cast<QWheelEvent*>(event), camera_);
+        updateCamera();
+        return true;
+    case QEvent::Resize: updateCamera(); break;
+    case QEvent::KeyPress: {
+        // The Qt3D window is not a widget: its keys reach the window's shortcuts from here.
+        const QKeySequence sequence(static_cast<QKeyEvent*>(event)->keyCombination());
+        for (auto* action : findChildren<QAction*>())
+            if (action->isEnabled() && action->shortcuts().contains(sequence)) {
+                action->trigger();
+                return true;
+            }
+        break;
+    }
+    default: break;
+    }
+    return QMainWindow::eventFilter(watched, event);
+}
+
+}  // namespace somod::viewer

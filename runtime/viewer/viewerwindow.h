@@ -1,0 +1,102 @@
+#pragma once
+
+#include <QMainWindow>
+#include <QStringList>
+#include <filesystem>
+#include <memory>
+#include <vector>
+
+#include "cameradrag.h"
+#include "orbitcamera.h"
+#include "somod/common/diagnostic.h"
+
+class QAction;
+class QComboBox;
+class QLabel;
+class QTimer;
+class QTreeWidget;
+
+namespace somod::runtime {
+class ScenarioPlayer;
+}
+
+namespace somod::view {
+class PartGeometry;
+class SceneDrawing;
+class ViewWindow;
+}  // namespace somod::view
+
+namespace somod::viewer {
+
+// soview's window (docs/soview.md; thesis chapter 6, ACE's viewer): the simulation drawn in 3D,
+// played at its frame rate times the chosen speed, with play, pause, one frame, the frame
+// number, camera presets and a camera that follows an actor; a panel shows each request's
+// state and the variables of every object, live. It steps the runtime's Scene through a
+// ScenarioPlayer and draws what the Scene holds: it has no simulation of its own.
+class ViewerWindow final : public QMainWindow {
+    Q_OBJECT
+public:
+    explicit ViewerWindow(QWidget* parent = nullptr);
+    ~ViewerWindow() override;
+
+    // Opens a scenario or objects (viewersession.h); false with the diagnostics when it cannot.
+    bool open(const std::vector<std::filesystem::path>& files, std::vector<Diagnostic>& diagnostics);
+
+    void play();
+    void pause();
+    bool playing() const;
+    // One frame: the scenario's next frame, and once it is finished the scene goes on alone
+    // (object control keeps running).
+    void stepFrame();
+    // Plays until the scenario is finished or at `frames`, as `sotool play --frames` does, and draws the end.
+    void playHeadless(std::int64_t frames);
+    void setSpeed(double factor);
+    double speed() const { return speed_; }
+    // -1: the free camera; else the actor the camera follows.
+    void follow(int actor);
+    void setStandardView(view::OrbitCamera::Standard standard);
+    void frameAll();
+
+    const runtime::ScenarioPlayer& player() const { return *player_; }
+    const view::SceneDrawing& drawing() const { return *drawing_; }
+    const view::OrbitCamera& camera() const { return camera_; }
+    // The next frame as drawn (the 3D view only), and the window with it painted in.
+    QImage capture();
+    QImage grabWithView();
+    QWindow* renderWindow() const;
+
+signals:
+    void frameShown(qint64 frame);
+
+protected:
+    bool eventFilter(QObject* watched, QEvent* event) override;
+
+private:
+    void createToolBar();
+    void createPanel();
+    void showFrame();
+    void updateCamera();
+    void updatePanel();
+    void rebuildFollowList();
+
+    std::unique_ptr<view::ViewWindow> view_;
+    QWidget* container_ = nullptr;
+    std::unique_ptr<view::PartGeometry> geometry_;
+    std::unique_ptr<view::SceneDrawing> drawing_;
+    std::unique_ptr<runtime::ScenarioPlayer> player_;
+    view::OrbitCamera camera_;
+    view::CameraDrag cameraDrag_;
+    QTimer* timer_ = nullptr;
+    double speed_ = 1;
+    int followed_ = -1;
+    QVector3D followOffset_;  // from the followed actor's head to the camera's target
+    QAction* playAction_ = nullptr;
+    QAction* stepAction_ = nullptr;
+    QComboBox* speedBox_ = nullptr;
+    QComboBox* followBox_ = nullptr;
+    QLabel* frameLabel_ = nullptr;
+    QTreeWidget* requests_ = nullptr;
+    QTreeWidget* variables_ = nullptr;
+};
+
+}  // namespace somod::viewer

@@ -1,0 +1,266 @@
+// soview used as a person would (docs/soview.md): open the computer scenario, play it with the
+// tool bar, watch the actor's hand reach the floppy, follow the actor; bad files get diagnostics.
+#include <QAction>
+#include <QComboBox>
+#include <QFile>
+#include <QLabel>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QToolBar>
+#include <QTreeWidget>
+
+#include "guitest.h"
+#include "scenedrawing.h"
+#include "somod/runtime/actor/articulatedactor.h"
+#include "somod/runtime/scenario.h"
+#include "viewerwindow.h"
+
+using namespace somod;
+
+namespace {
+
+std::filesystem::path source(const char* relative)
+{
+    return guitest::sourcePath(relative).toStdString();
+}
+
+// The box around the drawn part of `instance` called `name`, now.
+view::Bounds partBounds(const view::SceneDrawing& drawing, const runtime::Scene& scene, std::size_t instance,
+                        const std::string& name)
+{
+    const auto& parts = scene.instance(std::uint32_t(instance)).definition().model().parts;
+    for (const auto& item : drawing.object(instance).items())
+        if (item.id.kind == FeatureKind::Part && parts[std::size_t(item.id.index)].name == name)
+            return drawing.object(instance).bounds(item);
+    return {};
+}
+
+// Where the drawn wrist of the articulated actor's hand `side` (0 left) is now; it is drawn
+// where the runtime has the actor's hand.
+QVector3D wrist(const view::SceneDrawing& drawing, const runtime::Scene& scene, int side)
+{
+    const auto& actor = dynamic_cast<const runtime::ArticulatedActor&>(scene.user(0));
+    const int joint = actor.kit().model->body.roles.wrist[std::size_t(side)];
+    for (const auto& piece : drawing.actor(0).pieces())
+        if (piece.joint == joint) {
+            const QVector3D drawn = piece.world.map(QVector3D());
+            const Eigen::Vector3d hand = actor.handFrame(side).translation();
+            const QVector3D runtimeHand(float(hand.x()), float(hand.y()), float(hand.z()));
+            if (drawn.distanceToPoint(runtimeHand) > 0.5f)
+                return {1e6f, 1e6f, 1e6f};  // not where the runtime has it: the test fails
+            return drawn;
+        }
+    return {1e6f, 1e6f, 1e6f};
+}
+
+// Opens `files` in `window` and shows it at 1280 x 720, as a person starting soview would.
+bool openAndShow(viewer::ViewerWindow& window, const std::vector<std::filesystem::path>& files)
+{
+    std::vector<Diagnostic> diagnostics;
+    if (!window.open(files, diagnostics))
+        return false;
+    window.resize(1280, 720);
+    window.show();
+    return QTest::qWaitForWindowExposed(&window);
+}
+
+std::vector<std::filesystem::path> computerScenario()
+{
+    return {source("tests/scenarios/computer_floppy.json")};
+}
+
+}  // namespace
+
+class SoviewTest : public QObject {
+    Q_OBJECT
+private slots:
+    void playsTheComputerScenarioWithTheToolBar();
+    void theHandReachesTheFloppyAsDrawn();
+    void playsAndPausesAtTheChosenSpeed();
+    void followsTheActor();
+    void objectsStandInARowWithOneActor();
+    void aMissingObjectFileIsADiagnostic();
+    void aMalformedScenarioIsADiagnosticWithLineAndColumn();
+};
+
+void SoviewTest::playsTheComputerScenarioWithTheToolBar()
+{
+    viewer::ViewerWindow window;
+    QVERIFY(openAndShow(window, computerScenario()));
+    auto* step = window.findChild<QAction*>("step");
+    QVERIFY(step);
+    // One frame at a time with the Step button, until the scenario says it is finished.
+    while (!window.player().finished() && window.player().scene().frame() < 2000)
+        step->trigger();
+    QVERIFY(window.player().finished());
+    QVERIFY(window.findChild<QLabel*>("frame")->text().contains("finished"));
+
+    // The same requests played by the runtime alone (what `sotool play` runs) end the same.
+    DiagnosticSink sink("computer_floppy.json");
+    auto scenario = runtime::readScenario(source("tests/scenarios/computer_floppy.json"), sink);
+    QVERIFY(scenario);
+    runtime::ScenarioPlayer alone(std::move(*scenario), {});
+    alone.useActors(runtime::ScenarioPlayer::Actors::Articulated);
+    QVERIFY(alone.load(sink));
+    alone.play();
+    QCOMPARE(window.player().finalState(), alone.finalState());
+    QCOMPARE(window.player().scene().frame(), alone.scene().frame());
+
+    // The panel shows every request done and the variables as they ended.
+    auto* requests = window.findChild<QTreeWidget*>("requests");
+    QCOMPARE(requests->topLevelItemCount(), 5);
+    for (int r = 0; r < 5; ++r)
+        QCOMPARE(requests->topLevelItem(r)->text(4), QString("done"));
+    auto* variables = window.findChild<QTreeWidget*>("variables");
+    QCOMPARE(variables->topLevelItem(0)->text(0), QString("computer"));
+    QVERIFY(variables->topLevelItem(0)->childCount() > 0);
+    guitest::screenshot(&window, "soview-window-end");
+}
+
+void SoviewTest::theHandReachesTheFloppyAsDrawn()
+{
+    viewer::ViewerWindow window;
+    QVERIFY(openAndShow(window, computerScenario()));
+    const auto& scene = window.player().scene();
+    const QVector3D start = wrist(window.drawing(), scene, 0);
+    const auto floppyAtRest = partBounds(window.drawing(), scene, 0, "floppy");
+    // The closest the drawn wrist comes to where take_floppy's hand goes (the runtime's target,
+    // which follows the ejected floppy), while the take request runs.
+    const auto& names = scene.instance(0).definition().names();
+    const auto gesture = names.find(FeatureKind::Gesture, "take_floppy");
+    QVERIFY(gesture);
+    const runtime::GestureTask task{0, *gesture, Hand::Left};
+    float closest = 1e9f;
+    std::int64_t closestFrame = -1;
+    view::Bounds floppyThen;
+    while (!window.player().finished()) {
+        window.stepFrame();
+        const auto take = window.player().requestId(1);
+        if (take == runtime::none || take >= scene.requestCount() ||
+            scene.requestState(take).status != runtime::RequestStatus::Running)
+            continue;
+        const Eigen::Vector3d target = scene.gestureTarget(task).translation();
+        const float d = wrist(window.drawing(), scene, 0).distanceToPoint(
+            QVector3D(float(target.x()), float(target.y()), float(target.z())));
+        if (d < closest) {
+            closest = d;
+            closestFrame = scene.frame();
+            floppyThen = partBounds(window.drawing(), scene, 0, "floppy");
+        }
+    }
+    QVERIFY(closestFrame > 0);
+    qInfo() << "closest left wrist to take_floppy's target" << closest << "mm at frame" << closestFrame;
+    QVERIFY2(closest < 5, qPrintable(QString("the wrist came no closer than %1 mm").arg(closest)));
+    QVERIFY(start.distanceToPoint(wrist(window.drawing(), scene, 0)) > 10);
+    // The floppy is drawn where the eject command put it then: 60 mm out along +z.
+    QCOMPARE(qRound(floppyThen.max.z() - floppyAtRest.max.z()), 60);
+
+    // Again to that frame, for the picture of the hand on the floppy, seen from the side.
+    std::vector<Diagnostic> diagnostics;
+    QVERIFY(window.open(computerScenario(), diagnostics));
+    while (window.player().scene().frame() < closestFrame)
+        window.stepFrame();
+    window.follow(0);
+    window.setStandardView(view::OrbitCamera::Standard::Right);
+    const QImage shot = window.grabWithView();
+    QVERIFY(!shot.isNull());
+    QDir().mkpath(SOMOD_SCREENSHOTS);
+    QVERIFY(shot.save(QString(SOMOD_SCREENSHOTS) + "/soview-hand-on-floppy.png"));
+}
+
+void SoviewTest::playsAndPausesAtTheChosenSpeed()
+{
+    viewer::ViewerWindow window;
+    QVERIFY(openAndShow(window, computerScenario()));
+    auto* speed = window.findChild<QComboBox*>("speed");
+    speed->setCurrentIndex(speed->findText("4x"));
+    QCOMPARE(window.speed(), 4.0);
+    auto* play = window.findChild<QAction*>("play");
+    play->trigger();
+    QVERIFY(window.playing());
+    QTRY_VERIFY_WITH_TIMEOUT(window.player().scene().frame() >= 10, 10000);
+    play->trigger();
+    QVERIFY(!window.playing());
+    const auto paused = window.player().scene().frame();
+    QTest::qWait(200);
+    QCOMPARE(window.player().scene().frame(), paused);
+    speed->setCurrentIndex(speed->findText("0.25x"));
+    QCOMPARE(window.speed(), 0.25);
+}
+
+void SoviewTest::followsTheActor()
+{
+    viewer::ViewerWindow window;
+    QVERIFY(openAndShow(window, computerScenario()));
+    auto* follow = window.findChild<QComboBox*>("follow");
+    QCOMPARE(follow->count(), 2);  // free, and ann
+    QCOMPARE(follow->itemText(1), QString("follow ann"));
+    window.follow(0);
+    // The actor walks to [1500, 0, 1500] during the third request; the camera goes with her.
+    const QImage before = window.capture();
+    float farthest = 0;
+    while (!window.player().finished()) {
+        window.stepFrame();
+        const auto head = window.drawing().actor(0).head();
+        farthest = std::max(farthest, head.x());
+        QVERIFY(std::abs(window.camera().target.x() - head.x()) < 1);
+        QVERIFY(std::abs(window.camera().target.z() - head.z()) < 1);
+    }
+    QVERIFY(farthest > 1000);
+    const QImage after = window.capture();
+    QVERIFY(!before.isNull() && !after.isNull());
+    // Back to the free camera: it stays where it was.
+    follow->setCurrentIndex(0);
+    QMetaObject::invokeMethod(follow, "activated", Q_ARG(int, 0));
+    const QVector3D target = window.camera().target;
+    window.stepFrame();
+    QCOMPARE(window.camera().target, target);
+}
+
+void SoviewTest::objectsStandInARowWithOneActor()
+{
+    viewer::ViewerWindow window;
+    QVERIFY(openAndShow(window, {source("templates/desk/desk.so"), source("templates/computer/computer.so")}));
+    const auto& scene = window.player().scene();
+    QCOMPARE(scene.instanceCount(), std::size_t(2));
+    QCOMPARE(scene.userCount(), std::size_t(1));
+    QCOMPARE(window.drawing().objectCount(), std::size_t(2));
+    QVERIFY(scene.instanceFrame(0).translation().x() < scene.instanceFrame(1).translation().x());
+    for (int i = 0; i < 10; ++i)
+        window.stepFrame();  // no requests: the scene goes on, the actor stands
+    QCOMPARE(scene.frame(), 10);
+    const QImage shot = window.grabWithView();
+    QDir().mkpath(SOMOD_SCREENSHOTS);
+    QVERIFY(shot.save(QString(SOMOD_SCREENSHOTS) + "/soview-desk-and-computer.png"));
+}
+
+void SoviewTest::aMissingObjectFileIsADiagnostic()
+{
+    viewer::ViewerWindow window;
+    std::vector<Diagnostic> diagnostics;
+    QVERIFY(!window.open({"no/such/object.so"}, diagnostics));
+    QVERIFY(hasErrors(diagnostics));
+    bool named = false;
+    for (const auto& d : diagnostics)
+        named = named || d.toString().find("no/such/object.so") != std::string::npos;
+    QVERIFY(named);
+}
+
+void SoviewTest::aMalformedScenarioIsADiagnosticWithLineAndColumn()
+{
+    QTemporaryDir dir;
+    const QString path = dir.filePath("bad.json");
+    QFile file(path);
+    QVERIFY(file.open(QIODevice::WriteOnly));
+    file.write("{\n  \"objects\": [{\"name\": \"c\", \"file\": \"x.so\"}],\n  \"frames\": \"many\"\n}\n");
+    file.close();
+    viewer::ViewerWindow window;
+    std::vector<Diagnostic> diagnostics;
+    QVERIFY(!window.open({path.toStdString()}, diagnostics));
+    QVERIFY(!diagnostics.empty());
+    const std::string first = diagnostics.front().toString();
+    QVERIFY2(first.find("bad.json:3:") != std::string::npos, first.c_str());
+}
+
+QTEST_MAIN(SoviewTest)
+#include "soview_test.moc"
