@@ -8,6 +8,7 @@ add_library(somod_runtime
   src/reach.cpp
   src/scenarioplayer.cpp
   src/scenarioreader.cpp
+  src/scenariowriter.cpp
   src/scene.cpp
   src/trace.cpp
   src/user.cpp

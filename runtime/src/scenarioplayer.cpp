@@ -82,7 +82,7 @@ bool ScenarioPlayer::load(DiagnosticSink& sink)
     }
     if (!ok)
         return false;
-    std::shared_ptr<const ActorKit> kit;
+    std::shared_ptr<const ActorKit>& kit = kit_;
     if (actors_ == Actors::Articulated && !scenario_.actors.empty()) {
         // The body must load; a hand shape or an action file that does not is left out, with a warning.
         std::vector<Diagnostic> diagnostics;
@@ -116,19 +116,8 @@ bool ScenarioPlayer::load(DiagnosticSink& sink)
         if (!ok)
             return false;
     }
-    for (const auto& actor : scenario_.actors) {
-        if (kit) {
-            ArticulatedActorOptions articulated;
-            articulated.speed = actor.speed;
-            users_.push_back(scene_->addUser(std::make_unique<ArticulatedActor>(
-                actor.name, actor.position, actor.yaw / degreesPerRadian, kit, articulated)));
-            continue;
-        }
-        KinematicActorOptions kinematic;
-        kinematic.speed = actor.speed;
-        users_.push_back(scene_->addUser(std::make_unique<KinematicActor>(
-            actor.name, actor.position, actor.yaw / degreesPerRadian, kinematic)));
-    }
+    for (const auto& actor : scenario_.actors)
+        users_.push_back(scene_->addUser(makeActor(actor)));
     // Every interaction must be one its object offers, before anything runs.
     for (const auto& request : scenario_.requests) {
         if (!request.object)
@@ -149,6 +138,70 @@ bool ScenarioPlayer::load(DiagnosticSink& sink)
     }
     issued_.assign(scenario_.requests.size(), none);
     return ok;
+}
+
+std::unique_ptr<SmartObjUser> ScenarioPlayer::makeActor(const Scenario::Actor& actor) const
+{
+    if (kit_) {
+        ArticulatedActorOptions articulated;
+        articulated.speed = actor.speed;
+        return std::make_unique<ArticulatedActor>(actor.name, actor.position, actor.yaw / degreesPerRadian, kit_,
+                                                  articulated);
+    }
+    KinematicActorOptions kinematic;
+    kinematic.speed = actor.speed;
+    return std::make_unique<KinematicActor>(actor.name, actor.position, actor.yaw / degreesPerRadian, kinematic);
+}
+
+std::optional<std::size_t> ScenarioPlayer::addActor(Scenario::Actor actor, std::string& error)
+{
+    for (const auto& other : scenario_.actors)
+        if (other.name == actor.name) {
+            error = "there is an actor '" + actor.name + "' already";
+            return std::nullopt;
+        }
+    if (actors_ == Actors::Articulated && !kit_) {
+        std::vector<Diagnostic> diagnostics;
+        kit_ = ActorKit::load(resources_, diagnostics);
+        if (!kit_) {
+            error = "the articulated actor cannot be loaded from " + resources_.string();
+            return std::nullopt;
+        }
+    }
+    users_.push_back(scene_->addUser(makeActor(actor)));
+    scenario_.actors.push_back(std::move(actor));
+    return scenario_.actors.size() - 1;
+}
+
+bool ScenarioPlayer::addRequest(Scenario::Request request, std::string& error)
+{
+    if (request.actor && *request.actor >= scenario_.actors.size()) {
+        error = "no such actor";
+        return false;
+    }
+    if (request.walk && !request.actor) {
+        error = "a walk needs an actor";
+        return false;
+    }
+    if (!request.walk) {
+        if (!request.object || *request.object >= scenario_.objects.size()) {
+            error = "no such object";
+            return false;
+        }
+        const auto& definition = scene_->instance(instances_[*request.object]).definition();
+        const auto behavior = definition.behavior(request.interaction);
+        if (!behavior || definition.behaviors()[*behavior].type != BehaviorType::UserSelectable) {
+            error = "object '" + scenario_.objects[*request.object].name + "' offers no interaction '" +
+                    request.interaction + "'";
+            return false;
+        }
+    }
+    // Made at the next frame, as the scenario's own requests are: advance() issues it.
+    request.frame = scene_->frame();
+    scenario_.requests.push_back(std::move(request));
+    issued_.push_back(none);
+    finished_ = false;
+    return true;
 }
 
 // A request is made at its frame, once the request it waits for has ended.

@@ -117,6 +117,31 @@ bool Scene::idle() const
     return std::all_of(userRequest_.begin(), userRequest_.end(), [](std::uint32_t r) { return r == none; });
 }
 
+std::vector<Scene::ThreadState> Scene::threadStates() const
+{
+    std::vector<ThreadState> states;
+    for (const auto& active : active_) {
+        const Thread& thread = threads_[active.place];
+        if (thread.finished || thread.stack.empty())
+            continue;
+        ThreadState state;
+        state.request = thread.request;
+        state.instance = thread.instance;
+        state.behavior = thread.stack.back().behavior;
+        state.instruction = thread.stack.back().pc;
+        switch (thread.wait) {
+        case Wait::None: break;
+        case Wait::User: state.waitingFor = "its user"; break;
+        case Wait::Command: state.waitingFor = "a command"; break;
+        case Wait::Variables: state.waitingFor = "variables"; break;
+        case Wait::UserProperty: state.waitingFor = "a user property"; break;
+        case Wait::Pause: state.waitingFor = "a pause"; break;
+        }
+        states.push_back(state);
+    }
+    return states;
+}
+
 std::vector<std::string_view> Scene::interactions(std::uint32_t index) const
 {
     const auto& instance = instances_.at(index);

@@ -3,6 +3,8 @@
 #include <QAction>
 #include <QComboBox>
 #include <QDockWidget>
+#include <QFileDialog>
+#include <QStatusBar>
 #include <QHeaderView>
 #include <QKeyEvent>
 #include <QLabel>
@@ -15,9 +17,12 @@
 #include <QVBoxLayout>
 #include <QWheelEvent>
 #include <Qt3DExtras/Qt3DWindow>
+#include <cmath>
 
+#include "interactionpanel.h"
 #include "partgeometry.h"
 #include "scenedrawing.h"
+#include "somod/formats/fileio.h"
 #include "somod/runtime/scenario.h"
 #include "viewersession.h"
 #include "viewwindow.h"
@@ -91,6 +96,18 @@ void ViewerWindow::createToolBar()
     bar->addWidget(new QLabel("  ", bar));
     bar->addWidget(frameLabel_);
 
+    auto* file = menuBar()->addMenu("&File");
+    auto* save = file->addAction("Save as scenario...");
+    save->setObjectName("saveScenario");
+    save->setShortcut(QKeySequence::SaveAs);
+    connect(save, &QAction::triggered, this, [this] {
+        const QString path = QFileDialog::getSaveFileName(this, "Save as scenario", {}, "Scenarios (*.json)");
+        QString error;
+        if (!path.isEmpty() && !saveScenario(path, error))
+            statusBar()->showMessage(error);
+    });
+    file->addAction("Quit", QKeySequence::Quit, this, &QWidget::close);
+
     auto* camera = addToolBar("Camera");
     camera->setObjectName("camera");
     auto* viewMenu = menuBar()->addMenu("&View");
@@ -134,11 +151,28 @@ void ViewerWindow::createPanel()
     variables_->header()->setSectionResizeMode(QHeaderView::ResizeToContents);
     layout->addWidget(new QLabel("Requests", panel));
     layout->addWidget(requests_, 1);
+    threads_ = new QTreeWidget(panel);
+    threads_->setObjectName("threads");
+    threads_->setHeaderLabels({"Object", "Behavior", "At", "Waiting for"});
+    threads_->setRootIsDecorated(false);
+    threads_->header()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    layout->addWidget(new QLabel("Threads: the instruction each is at", panel));
+    layout->addWidget(threads_, 1);
     layout->addWidget(new QLabel("Variables", panel));
     layout->addWidget(variables_, 1);
     dock->setWidget(panel);
     addDockWidget(Qt::RightDockWidgetArea, dock);
-    resizeDocks({dock}, {380}, Qt::Horizontal);
+
+    auto* interactionDock = new QDockWidget("Interaction", this);
+    interactionDock->setObjectName("interactionDock");
+    interaction_ = new InteractionPanel(interactionDock);
+    interactionDock->setWidget(interaction_);
+    addDockWidget(Qt::LeftDockWidgetArea, interactionDock);
+    resizeDocks({dock, interactionDock}, {380, 240}, Qt::Horizontal);
+    connect(interaction_, &InteractionPanel::startRequested, this,
+            [this](std::size_t object, const QString& name, std::optional<std::size_t> actor) {
+                startInteraction(object, name, actor);
+            });
 }
 
 bool ViewerWindow::open(const std::vector<std::filesystem::path>& files, std::vector<Diagnostic>& diagnostics)
@@ -151,6 +185,7 @@ bool ViewerWindow::open(const std::vector<std::filesystem::path>& files, std::ve
     requests_->clear();
     variables_->clear();
     drawing_->rebuild(player_->scene());
+    interaction_->reset(player_->scene());
     view_->markChanged();
     setWindowTitle(QString("%1 - soview").arg(QString::fromStdString(files.front().filename().string())));
     rebuildFollowList();
@@ -208,10 +243,14 @@ void ViewerWindow::stepFrame()
 {
     if (!player_)
         return;
-    if (player_->finished())
+    if (player_->finished()) {
         player_->scene().step();
-    else
+    } else {
         player_->advance();
+        // Where `sotool play` would stop: the requests have all ended.
+        if (player_->finished())
+            pause();
+    }
     showFrame();
 }
 
@@ -236,6 +275,8 @@ void ViewerWindow::showFrame()
                              .arg(double(scene.frame()) * scene.secondsPerFrame(), 0, 'f', 2)
                              .arg(player_->finished() ? "  finished" : ""));
     updatePanel();
+    updateThreads();
+    interaction_->refresh(scene);
     emit frameShown(scene.frame());
 }
 
@@ -277,6 +318,150 @@ void ViewerWindow::updatePanel()
         for (int v = 0; v < object->childCount() && std::size_t(v) < values.size(); ++v)
             object->child(v)->setText(1, QString::number(values[std::size_t(v)], 'g', 6));
     }
+}
+
+void ViewerWindow::updateThreads()
+{
+    const auto& scene = player_->scene();
+    const auto states = scene.threadStates();
+    while (threads_->topLevelItemCount() > int(states.size()))
+        delete threads_->topLevelItem(threads_->topLevelItemCount() - 1);
+    while (threads_->topLevelItemCount() < int(states.size()))
+        new QTreeWidgetItem(threads_);
+    for (std::size_t t = 0; t < states.size(); ++t) {
+        const auto& state = states[t];
+        const auto& instance = scene.instance(state.instance);
+        const auto& behavior = instance.definition().model().behaviors[state.behavior];
+        QString at;
+        if (state.instruction < behavior.plan.size()) {
+            const auto& instruction = behavior.plan[state.instruction];
+            at = QString("line %1: %2").arg(instruction.location.line).arg(QString::fromStdString(instruction.name));
+            for (const auto& arg : instruction.args)
+                at += ' ' + QString::fromStdString(arg.text);
+        }
+        auto* item = threads_->topLevelItem(int(t));
+        item->setText(0, QString::fromStdString(instance.name()));
+        item->setText(1, QString::fromStdString(behavior.name));
+        item->setText(2, at);
+        item->setText(3, text(state.waitingFor));
+    }
+}
+
+bool ViewerWindow::startInteraction(std::size_t object, const QString& interaction, std::optional<std::size_t> actor)
+{
+    runtime::Scenario::Request request;
+    request.object = object;
+    request.actor = actor;
+    request.interaction = interaction.toStdString();
+    std::string error;
+    if (!player_ || !player_->addRequest(std::move(request), error)) {
+        statusBar()->showMessage(QString::fromStdString(error));
+        return false;
+    }
+    statusBar()->showMessage(QString("%1 asked for %2").arg(actor ? QString::fromStdString(player_->scene().user(
+                                                                        std::uint32_t(*actor)).name())
+                                                                  : QString("nobody"),
+                                                              interaction));
+    return true;
+}
+
+bool ViewerWindow::addActorAt(const QVector3D& floor)
+{
+    if (!player_)
+        return false;
+    runtime::Scenario::Actor actor;
+    for (int n = int(player_->scene().userCount()) + 1;; ++n) {
+        actor.name = "actor" + std::to_string(n);
+        bool taken = false;
+        for (std::uint32_t u = 0; u < player_->scene().userCount(); ++u)
+            taken = taken || player_->scene().user(u).name() == actor.name;
+        if (!taken)
+            break;
+    }
+    actor.position = runtime::Vector(floor.x(), 0, floor.z());
+    // Facing the chosen object (yaw 0 faces +z).
+    if (const auto object = interaction_->object()) {
+        const Eigen::Vector3d at = player_->scene().instanceFrame(std::uint32_t(*object)).translation();
+        actor.yaw = std::atan2(at.x() - double(floor.x()), at.z() - double(floor.z())) * 180 / M_PI;
+    }
+    std::string error;
+    const auto added = player_->addActor(actor, error);
+    if (!added) {
+        statusBar()->showMessage(QString::fromStdString(error));
+        return false;
+    }
+    showFrame();
+    rebuildFollowList();
+    interaction_->selectActor(*added);
+    return true;
+}
+
+bool ViewerWindow::walkTo(std::size_t actor, const QVector3D& floor)
+{
+    runtime::Scenario::Request request;
+    request.actor = actor;
+    request.walk = runtime::Vector(floor.x(), 0, floor.z());
+    std::string error;
+    if (!player_ || !player_->addRequest(std::move(request), error)) {
+        statusBar()->showMessage(QString::fromStdString(error));
+        return false;
+    }
+    return true;
+}
+
+bool ViewerWindow::saveScenario(const QString& path, QString& error)
+{
+    if (!player_) {
+        error = "nothing is open";
+        return false;
+    }
+    // It ends where the window is now: requests still running stay running in the replay.
+    runtime::Scenario scenario = player_->scenario();
+    scenario.frames = player_->scene().frame();
+    const std::filesystem::path file = path.toStdString();
+    std::string why;
+    if (!writeFileAtomically(file, runtime::writeScenario(scenario, std::filesystem::absolute(file).parent_path()), why)) {
+        error = QString::fromStdString(why);
+        return false;
+    }
+    statusBar()->showMessage("saved " + path);
+    return true;
+}
+
+std::optional<QVector3D> ViewerWindow::floorPoint(const QPointF& pixel) const
+{
+    QVector3D origin, direction;
+    camera_.ray(pixel, origin, direction);
+    if (std::abs(direction.y()) < 1e-6f)
+        return std::nullopt;
+    const float t = -origin.y() / direction.y();
+    if (t <= 0)
+        return std::nullopt;
+    return origin + direction * t;
+}
+
+void ViewerWindow::click(const QPointF& pixel)
+{
+    if (!player_)
+        return;
+    const auto armed = interaction_->armed();
+    if (armed != InteractionPanel::FloorClick::None) {
+        const auto floor = floorPoint(pixel);
+        if (!floor)
+            return;
+        interaction_->disarm();
+        if (armed == InteractionPanel::FloorClick::PlaceActor)
+            addActorAt(*floor);
+        else if (const auto actor = interaction_->actor())
+            walkTo(*actor, *floor);
+        else
+            statusBar()->showMessage("choose the actor who walks");
+        return;
+    }
+    QVector3D origin, direction;
+    camera_.ray(pixel, origin, direction);
+    if (const auto instance = drawing_->pickInstance(origin, direction))
+        interaction_->selectObject(*instance);
 }
 
 void ViewerWindow::follow(int actor)
@@ -348,7 +533,10 @@ bool ViewerWindow::eventFilter(QObject* watched, QEvent* event)
             updateCamera();
         }
         return true;
-    case QEvent::MouseButtonRelease: cameraDrag_.release(); return true;
+    case QEvent::MouseButtonRelease:
+        if (cameraDrag_.release() == view::CameraDrag::Mode::Orbit && cameraDrag_.clicked())
+            click(static_cast<QMouseEvent*>(event)->position());
+        return true;
     case QEvent::Wheel:
         view::CameraDrag::wheel(*static_cast<QWheelEvent*>(event), camera_);
         updateCamera();

@@ -4,6 +4,7 @@
 #include <QStringList>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "cameradrag.h"
@@ -15,6 +16,7 @@ class QComboBox;
 class QLabel;
 class QTimer;
 class QTreeWidget;
+class QVector3D;
 
 namespace somod::runtime {
 class ScenarioPlayer;
@@ -27,6 +29,8 @@ class ViewWindow;
 }  // namespace somod::view
 
 namespace somod::viewer {
+
+class InteractionPanel;
 
 // soview's window (docs/soview.md; thesis chapter 6, ACE's viewer): the simulation drawn in 3D,
 // played at its frame rate times the chosen speed, with play, pause, one frame, the frame
@@ -52,6 +56,20 @@ public:
     void playHeadless(std::int64_t frames);
     void setSpeed(double factor);
     double speed() const { return speed_; }
+    // What the interaction window does (thesis figure 6.8): a request of an interaction by an
+    // actor or by none, an actor added standing at a floor point (facing the chosen object), a
+    // walk. Each goes into the scenario played, so that saving it replays to the same end. False,
+    // with the reason on the status bar, when the scenario refuses it.
+    bool startInteraction(std::size_t object, const QString& interaction, std::optional<std::size_t> actor);
+    bool addActorAt(const QVector3D& floor);
+    bool walkTo(std::size_t actor, const QVector3D& floor);
+    // The scenario played so far (its requests with their frames, ending at this frame) as a file
+    // that `sotool play` replays to the same end; false with the reason.
+    bool saveScenario(const QString& path, QString& error);
+    // The point of the floor (y = 0) under a pixel of the 3D view, if it looks at the floor there.
+    std::optional<QVector3D> floorPoint(const QPointF& pixel) const;
+    InteractionPanel& interactionPanel() const { return *interaction_; }
+
     // -1: the free camera; else the actor the camera follows.
     void follow(int actor);
     void setStandardView(view::OrbitCamera::Standard standard);
@@ -77,6 +95,8 @@ private:
     void showFrame();
     void updateCamera();
     void updatePanel();
+    void updateThreads();
+    void click(const QPointF& pixel);
     void rebuildFollowList();
 
     std::unique_ptr<view::ViewWindow> view_;
@@ -97,6 +117,8 @@ private:
     QLabel* frameLabel_ = nullptr;
     QTreeWidget* requests_ = nullptr;
     QTreeWidget* variables_ = nullptr;
+    QTreeWidget* threads_ = nullptr;
+    InteractionPanel* interaction_ = nullptr;
 };
 
 }  // namespace somod::viewer

@@ -4,12 +4,15 @@
 #include <QComboBox>
 #include <QFile>
 #include <QLabel>
+#include <QListWidget>
+#include <QPushButton>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QToolBar>
 #include <QTreeWidget>
 
 #include "guitest.h"
+#include "interactionpanel.h"
 #include "scenedrawing.h"
 #include "somod/runtime/actor/articulatedactor.h"
 #include "somod/runtime/scenario.h"
@@ -53,6 +56,14 @@ QVector3D wrist(const view::SceneDrawing& drawing, const runtime::Scene& scene, 
     return {1e6f, 1e6f, 1e6f};
 }
 
+// Saves the window with its 3D view painted in, in the build's screenshots folder.
+bool saveShot(viewer::ViewerWindow& window, const QString& name)
+{
+    QDir().mkpath(SOMOD_SCREENSHOTS);
+    const QImage shot = window.grabWithView();
+    return !shot.isNull() && shot.save(QString(SOMOD_SCREENSHOTS) + "/" + name + ".png");
+}
+
 // Opens `files` in `window` and shows it at 1280 x 720, as a person starting soview would.
 bool openAndShow(viewer::ViewerWindow& window, const std::vector<std::filesystem::path>& files)
 {
@@ -79,6 +90,9 @@ private slots:
     void playsAndPausesAtTheChosenSpeed();
     void followsTheActor();
     void objectsStandInARowWithOneActor();
+    void theInteractionWindowRunsTheFloppyScriptAndSavesItAsAScenario();
+    void clicksChooseObjectsPlaceActorsAndSendThemWalking();
+    void theThreadsPanelShowsTheInstructionEachThreadIsAt();
     void aMissingObjectFileIsADiagnostic();
     void aMalformedScenarioIsADiagnosticWithLineAndColumn();
 };
@@ -114,7 +128,7 @@ void SoviewTest::playsTheComputerScenarioWithTheToolBar()
     auto* variables = window.findChild<QTreeWidget*>("variables");
     QCOMPARE(variables->topLevelItem(0)->text(0), QString("computer"));
     QVERIFY(variables->topLevelItem(0)->childCount() > 0);
-    guitest::screenshot(&window, "soview-window-end");
+    QVERIFY(saveShot(window, "soview-window-end"));
 }
 
 void SoviewTest::theHandReachesTheFloppyAsDrawn()
@@ -162,10 +176,7 @@ void SoviewTest::theHandReachesTheFloppyAsDrawn()
         window.stepFrame();
     window.follow(0);
     window.setStandardView(view::OrbitCamera::Standard::Right);
-    const QImage shot = window.grabWithView();
-    QVERIFY(!shot.isNull());
-    QDir().mkpath(SOMOD_SCREENSHOTS);
-    QVERIFY(shot.save(QString(SOMOD_SCREENSHOTS) + "/soview-hand-on-floppy.png"));
+    QVERIFY(saveShot(window, "soview-hand-on-floppy"));
 }
 
 void SoviewTest::playsAndPausesAtTheChosenSpeed()
@@ -229,9 +240,138 @@ void SoviewTest::objectsStandInARowWithOneActor()
     for (int i = 0; i < 10; ++i)
         window.stepFrame();  // no requests: the scene goes on, the actor stands
     QCOMPARE(scene.frame(), 10);
-    const QImage shot = window.grabWithView();
-    QDir().mkpath(SOMOD_SCREENSHOTS);
-    QVERIFY(shot.save(QString(SOMOD_SCREENSHOTS) + "/soview-desk-and-computer.png"));
+    QVERIFY(saveShot(window, "soview-desk-and-computer"));
+}
+
+namespace {
+
+// Chooses `name` in the interaction window's list and presses Start, as a person would; false
+// when the object does not offer it now.
+bool startFromTheList(viewer::ViewerWindow& window, const QString& name)
+{
+    auto* list = window.findChild<QListWidget*>("interactions");
+    const auto found = list->findItems(name, Qt::MatchExactly);
+    if (found.isEmpty())
+        return false;
+    list->setCurrentItem(found.front());
+    QTest::mouseClick(window.findChild<QPushButton*>("start"), Qt::LeftButton);
+    return true;
+}
+
+QStringList listed(viewer::ViewerWindow& window)
+{
+    QStringList names;
+    auto* list = window.findChild<QListWidget*>("interactions");
+    for (int i = 0; i < list->count(); ++i)
+        names << list->item(i)->text();
+    return names;
+}
+
+// Presses Play at 4x and waits until the requests have all ended (soview pauses there).
+bool playToTheEnd(viewer::ViewerWindow& window)
+{
+    auto* speed = window.findChild<QComboBox*>("speed");
+    speed->setCurrentIndex(speed->findText("4x"));
+    window.findChild<QAction*>("play")->trigger();
+    return QTest::qWaitFor([&] { return window.player().finished() && !window.playing(); }, 60000);
+}
+
+QPoint pixelOf(const viewer::ViewerWindow& window, const QVector3D& point)
+{
+    return window.camera().project(point).toPoint();
+}
+
+}  // namespace
+
+void SoviewTest::theInteractionWindowRunsTheFloppyScriptAndSavesItAsAScenario()
+{
+    viewer::ViewerWindow window;
+    QVERIFY(openAndShow(window, {source("templates/computer/computer.so")}));
+    auto& panel = window.interactionPanel();
+    QCOMPARE(panel.object(), std::optional<std::size_t>(0));
+    QCOMPARE(panel.actor(), std::optional<std::size_t>(0));  // the one actor, chosen
+    // The thesis' diskette script (appendix 10.4) by hand: each interaction is offered only
+    // once the one before has changed the computer's state.
+    QVERIFY(!listed(window).contains("take_floppy"));
+    for (const char* step : {"eject_floppy", "take_floppy", "put_floppy", "push_floppy"}) {
+        QVERIFY2(startFromTheList(window, step), qPrintable(QString("%1 not offered; offered: %2")
+                                                                 .arg(step, listed(window).join(", "))));
+        QVERIFY(playToTheEnd(window));
+        const auto last = window.player().requestId(window.player().scenario().requests.size() - 1);
+        QCOMPARE(runtime::toString(window.player().scene().requestState(last).status), std::string_view("done"));
+        if (std::string(step) == "take_floppy")
+            QVERIFY(saveShot(window, "soview-interaction-window"));
+    }
+    QCOMPARE(window.player().scenario().requests.size(), std::size_t(4));
+
+    // Saved as a scenario, it replays (what `sotool play` runs) to the same final state.
+    QTemporaryDir dir;
+    const QString saved = dir.filePath("by_hand.json");
+    QString error;
+    QVERIFY2(window.saveScenario(saved, error), qPrintable(error));
+    DiagnosticSink sink(saved.toStdString());
+    auto scenario = runtime::readScenario(saved.toStdString(), sink);
+    QVERIFY(scenario);
+    runtime::ScenarioPlayer replay(std::move(*scenario), {});
+    replay.useActors(runtime::ScenarioPlayer::Actors::Articulated);
+    QVERIFY(replay.load(sink));
+    replay.play();
+    QCOMPARE(replay.finalState(), window.player().finalState());
+}
+
+void SoviewTest::clicksChooseObjectsPlaceActorsAndSendThemWalking()
+{
+    viewer::ViewerWindow window;
+    QVERIFY(openAndShow(window, {source("templates/desk/desk.so"), source("templates/computer/computer.so")}));
+    window.setStandardView(view::OrbitCamera::Standard::Top);
+    window.frameAll();
+    auto& panel = window.interactionPanel();
+    const auto& scene = window.player().scene();
+    auto centerOf = [&](std::size_t instance) {
+        const Eigen::Vector3d at = scene.instanceFrame(std::uint32_t(instance)).translation();
+        return QVector3D(float(at.x()), 700, float(at.z()));
+    };
+    // A click on an object chooses it.
+    QTest::mouseClick(window.renderWindow(), Qt::LeftButton, {}, pixelOf(window, centerOf(1)));
+    QTRY_COMPARE(panel.object(), std::optional<std::size_t>(1));
+    QTest::mouseClick(window.renderWindow(), Qt::LeftButton, {}, pixelOf(window, centerOf(0)));
+    QTRY_COMPARE(panel.object(), std::optional<std::size_t>(0));
+
+    // Add actor, then a click on the floor: a second actor stands there.
+    QTest::mouseClick(window.findChild<QPushButton*>("addActor"), Qt::LeftButton);
+    const QVector3D place(-1500, 0, 1500);
+    QTest::mouseClick(window.renderWindow(), Qt::LeftButton, {}, pixelOf(window, place));
+    QTRY_COMPARE(scene.userCount(), std::size_t(2));
+    QVERIFY(QVector3D(float(scene.user(1).position().x()), 0, float(scene.user(1).position().z()))
+                .distanceToPoint(place) < 30);
+    QCOMPARE(panel.actor(), std::optional<std::size_t>(1));
+    QCOMPARE(window.findChild<QComboBox*>("follow")->count(), 3);
+
+    // Walk, then a click on the floor: the chosen actor walks there.
+    QTest::mouseClick(window.findChild<QPushButton*>("walk"), Qt::LeftButton);
+    const QVector3D target(1500, 0, 2000);
+    QTest::mouseClick(window.renderWindow(), Qt::LeftButton, {}, pixelOf(window, target));
+    QTRY_COMPARE(window.player().scenario().requests.size(), std::size_t(1));
+    QVERIFY(playToTheEnd(window));
+    QVERIFY(QVector3D(float(scene.user(1).position().x()), 0, float(scene.user(1).position().z()))
+                .distanceToPoint(target) < 30);
+    QVERIFY(saveShot(window, "soview-added-actor-walked"));
+}
+
+void SoviewTest::theThreadsPanelShowsTheInstructionEachThreadIsAt()
+{
+    viewer::ViewerWindow window;
+    QVERIFY(openAndShow(window, computerScenario()));
+    for (int i = 0; i < 5; ++i)
+        window.stepFrame();
+    auto* threads = window.findChild<QTreeWidget*>("threads");
+    QCOMPARE(threads->topLevelItemCount(), 1);
+    QCOMPARE(threads->topLevelItem(0)->text(1), QString("eject_floppy"));
+    QVERIFY2(threads->topLevelItem(0)->text(2).contains("UserGoTo"), qPrintable(threads->topLevelItem(0)->text(2)));
+    QCOMPARE(threads->topLevelItem(0)->text(3), QString("its user"));
+    while (!window.player().finished())
+        window.stepFrame();
+    QCOMPARE(threads->topLevelItemCount(), 0);
 }
 
 void SoviewTest::aMissingObjectFileIsADiagnostic()

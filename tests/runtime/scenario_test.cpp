@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <functional>
 #include <map>
 #include <memory>
@@ -101,6 +102,35 @@ TEST_P(ScenarioFile, EndsInTheExpectedState)
     const auto expected = test::readText(scenarioFolder() / (GetParam() + ".expected.json"));
     EXPECT_TRUE(actual == expected) << "first difference (actual / expected): " << firstDifference(actual, expected)
                                     << "\n--- actual:\n" << actual << "--- expected:\n" << expected;
+}
+
+// writeScenario (a viewer saving what was done): each scenario written out, saved in another
+// folder and read back plays to the same final state, byte for byte.
+TEST_P(ScenarioFile, WrittenAndReadBackEndsTheSame)
+{
+    const auto file = scenarioFolder() / (GetParam() + ".json");
+    DiagnosticSink sink(file.string());
+    auto scenario = readScenario(file, sink);
+    ASSERT_TRUE(scenario);
+    const auto folder = std::filesystem::temp_directory_path() / ("somod-written-" + GetParam());
+    std::filesystem::create_directories(folder);
+    const auto written = folder / "again.json";
+    {
+        std::ofstream out(written);
+        out << writeScenario(*scenario, folder);
+    }
+    DiagnosticSink again(written.string());
+    auto read = readScenario(written, again);
+    ASSERT_TRUE(read) << joined(again.diagnostics()) << test::readText(written);
+    EXPECT_EQ(read->objects.size(), scenario->objects.size());
+    EXPECT_EQ(read->requests.size(), scenario->requests.size());
+    ScenarioPlayer original(std::move(*scenario), {}), replayed(std::move(*read), {});
+    ASSERT_TRUE(original.load(sink));
+    ASSERT_TRUE(replayed.load(again)) << joined(again.diagnostics());
+    original.play();
+    replayed.play();
+    EXPECT_EQ(replayed.finalState(), original.finalState());
+    std::filesystem::remove_all(folder);
 }
 
 TEST_P(ScenarioFile, PlaysTheSameTraceTwice)
@@ -511,6 +541,33 @@ TEST(ScenarioTrace, AGestureStillOutOfReachFailsWithHowFar)
     EXPECT_EQ(scene.instance(0).variables[0], 0);  // rings
     for (const auto& end : r.events("request_end"))
         EXPECT_EQ(end.status, "failed");
+}
+
+}  // namespace
+}  // namespace somod::runtime
+
+namespace somod::runtime {
+namespace {
+
+// Scene::threadStates: where each plan thread is, as a viewer's panel shows it.
+TEST(SceneThreads, SayWhichInstructionEachThreadIsAtAndWhatItWaitsFor)
+{
+    const auto player = load("computer_floppy");
+    ASSERT_TRUE(player);
+    EXPECT_TRUE(player->scene().threadStates().empty());
+    // A few frames in, ann is walking to press the eject button: the eject request's thread
+    // waits for her at its UserGoTo.
+    player->play(5);
+    const auto states = player->scene().threadStates();
+    ASSERT_EQ(states.size(), 1u);
+    const auto& state = states.front();
+    EXPECT_EQ(state.request, player->requestId(0));
+    const auto& model = player->scene().instance(state.instance).definition().model();
+    EXPECT_EQ(model.behaviors[state.behavior].name, "eject_floppy");
+    EXPECT_EQ(model.behaviors[state.behavior].plan[state.instruction].name, "UserGoTo");
+    EXPECT_EQ(state.waitingFor, "its user");
+    player->play();
+    EXPECT_TRUE(player->scene().threadStates().empty());
 }
 
 }  // namespace

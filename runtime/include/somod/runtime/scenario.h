@@ -12,6 +12,8 @@
 
 namespace somod::runtime {
 
+struct ActorKit;
+
 // A scenario file for `sotool play` (SPEC.md section 7, docs/runtime.md): objects to place,
 // actors, and the requests to make, each at a frame and optionally after another ended.
 struct Scenario {
@@ -51,6 +53,9 @@ struct Scenario {
 
 // Reads a scenario; reports every mistake with its line and column.
 std::optional<Scenario> readScenario(const std::filesystem::path& file, DiagnosticSink& sink);
+// The scenario as its file's text (the format readScenario reads), to be saved in `folder`: object
+// files relative to it where they can be, requests naming actors and objects by name.
+std::string writeScenario(const Scenario& scenario, const std::filesystem::path& folder);
 
 // Plays a scenario in a scene: loads each object file once (an invalid object is refused
 // with the validator's diagnostics), places the instances, adds the actors, makes the
@@ -76,6 +81,14 @@ public:
     void advance();
     bool finished() const { return finished_; }
 
+    // What a viewer adds while it plays (issue 14): an actor standing at its place now, and a
+    // request made at the frame now (it starts at the next one, as a scenario's request whose
+    // frame has come). Both become part of the scenario, so that written out (writeScenario)
+    // it replays to the same end. Null or false with the reason when the actor's name is taken
+    // or the request names no actor, object or offered interaction.
+    std::optional<std::size_t> addActor(Scenario::Actor actor, std::string& error);
+    bool addRequest(Scenario::Request request, std::string& error);
+
     // The final state as one JSON object (SPEC.md section 7).
     std::string finalState() const;
     const Scene& scene() const { return *scene_; }
@@ -86,6 +99,7 @@ public:
 
 private:
     void issueDueRequests();
+    std::unique_ptr<SmartObjUser> makeActor(const Scenario::Actor& actor) const;
 
     Scenario scenario_;
     SceneOptions options_;
@@ -94,6 +108,7 @@ private:
     std::vector<std::uint32_t> users_;      // by scenario actor
     std::vector<std::uint32_t> issued_;     // scene request of each scenario request, or none
     Actors actors_ = Actors::Kinematic;
+    std::shared_ptr<const ActorKit> kit_;  // the articulated actors'
     bool finished_ = false;
     std::filesystem::path resources_;
 };

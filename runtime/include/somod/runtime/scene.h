@@ -98,6 +98,19 @@ public:
     // What the scene reports that is not an error of a request (a skipped PythonFunc).
     const std::vector<std::string>& notes() const { return notes_; }
 
+    // Where each running plan thread is, in creation order (a viewer's panel, the preview's
+    // monitor): the request it serves (none for object control), its instance, the behavior and
+    // the instruction (an index into the model's plan) its innermost call is at, and what it
+    // waits for there ("" when it is to run on).
+    struct ThreadState {
+        std::uint32_t request = none;
+        std::uint32_t instance = 0;
+        std::uint32_t behavior = 0;
+        std::uint32_t instruction = 0;
+        std::string_view waitingFor;
+    };
+    std::vector<ThreadState> threadStates() const;
+
     // The user-selectable behaviors available now (thesis 4.6), in file order.
     std::vector<std::string_view> interactions(std::uint32_t instance) const;
 
