@@ -2,6 +2,7 @@
 add_library(somod_runtime
   src/actor/kinematicactor.cpp
   src/definition.cpp
+  src/directinteraction.cpp
   src/directuser.cpp
   src/instance.cpp
   src/interpreter.cpp

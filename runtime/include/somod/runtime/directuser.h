@@ -1,5 +1,7 @@
 #pragma once
 
+#include <optional>
+
 #include "somod/runtime/user.h"
 
 namespace somod::runtime {
@@ -7,7 +9,7 @@ namespace somod::runtime {
 // A real person interacting directly (thesis chapter 7), driven by a tracked hand: the plan
 // cannot move a person, so UserGoTo completes at once (it tells where to stand), and a
 // gesture completes when the hand comes within `tolerance` of the gesture's target. The hand
-// clues of chapter 7 come with the viewer.
+// clues of chapter 7 are DirectInteraction's (directinteraction.h).
 class DirectUser final : public SmartObjUser {
 public:
     DirectUser(std::string name, const Vector& position, double yaw, double tolerance = 50);
@@ -22,6 +24,14 @@ public:
     void setHand(const Vector& hand) { hand_ = hand; }
     void setBody(const Vector& position, double yaw) { setPose(position, yaw); }
     const Vector& hand() const { return hand_; }
+    // How close the hand must come to a gesture's target to complete it (mm).
+    void setTolerance(double mm) { tolerance_ = mm; }
+    double tolerance() const { return tolerance_; }
+    // The gesture the user is asked to reach now, if any (its hand clue is the one shown).
+    std::optional<GestureTask> reaching() const
+    {
+        return reaching_ ? std::optional<GestureTask>(gesture_) : std::nullopt;
+    }
 
 private:
     void setPose(const Vector& position, double yaw) override;
