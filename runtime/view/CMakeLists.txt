@@ -5,6 +5,7 @@ find_package(Qt6 6.4 REQUIRED COMPONENTS Gui 3DCore 3DRender 3DExtras)
 add_library(somod_view STATIC
   actorfigure.cpp
   cameradrag.cpp
+  handclues.cpp
   objectscene.cpp
   orbitcamera.cpp
   partgeometry.cpp

@@ -1,9 +1,7 @@
 #include "actorfigure.h"
 
-#include <Qt3DCore/QBuffer>
 #include <Qt3DCore/QEntity>
 #include <Qt3DCore/QTransform>
-#include <Qt3DRender/QGeometryRenderer>
 #include <QtMath>
 #include <algorithm>
 
@@ -11,6 +9,7 @@
 #include "shapes.h"
 #include "viewmath.h"
 #include "somod/runtime/actor/articulatedactor.h"
+#include "somod/runtime/directuser.h"
 #include "somod/runtime/kinematicactor.h"
 
 namespace somod::view {
@@ -39,8 +38,9 @@ ActorFigure::ActorFigure(const runtime::SmartObjUser& user, Qt3DCore::QEntity* p
 {
     if (const auto* articulated = dynamic_cast<const runtime::ArticulatedActor*>(&user))
         buildSkeleton(*articulated);
-    else
+    else if (!dynamic_cast<const runtime::DirectUser*>(&user))
         buildKinematic();
+    // A direct user is a real person: only its hand is drawn (handclues.h).
 }
 
 ActorFigure::~ActorFigure()
@@ -54,14 +54,9 @@ void ActorFigure::addPiece(RenderMesh mesh, int joint)
     Piece piece;
     piece.mesh = std::make_shared<const RenderMesh>(std::move(mesh));
     piece.joint = joint;
-    piece.entity = new Qt3DCore::QEntity(root_);
-    piece.transform = new Qt3DCore::QTransform(piece.entity);
-    piece.entity->addComponent(piece.transform);
-    auto* renderer = makeRenderer(*piece.mesh, piece.entity);
-    addInstancePlacements(renderer, identityPlacement_);
-    renderer->setInstanceCount(1);
-    piece.entity->addComponent(renderer);
-    addShadedMaterial(piece.entity, effect_, piece.mesh->color);
+    const auto made = makeShadedEntity(*piece.mesh, effect_, identityPlacement_, piece.mesh->color, root_);
+    piece.entity = made.entity;
+    piece.transform = made.transform;
     pieces_.push_back(piece);
 }
 
@@ -128,7 +123,7 @@ void ActorFigure::update(const runtime::SmartObjUser& user, const runtime::World
             piece.world = toQtMatrix(frames[std::size_t(piece.joint)].matrix());
         const int top = articulated->kit().model->body.top;
         head_ = toQt(frames[std::size_t(top >= 0 ? top : 0)].translation());
-    } else {
+    } else if (!pieces_.empty()) {
         QMatrix4x4 body;
         body.translate(toQt(user.position()));
         body.rotate(float(qRadiansToDegrees(user.yaw())), 0, 1, 0);
@@ -142,6 +137,8 @@ void ActorFigure::update(const runtime::SmartObjUser& user, const runtime::World
             }
         }
     }
+    if (pieces_.empty())  // a direct user: a person's eyes, about
+        head_ = toQt(user.position()) + QVector3D(0, 1650, 0);
     for (auto& piece : pieces_)
         piece.transform->setMatrix(piece.world);
 }

@@ -5,17 +5,9 @@
 #include <memory>
 #include <vector>
 
+#include "qt3dforward.h"
 #include "rendermesh.h"
 #include "shading.h"
-
-namespace Qt3DCore {
-class QBuffer;
-class QEntity;
-class QTransform;
-}  // namespace Qt3DCore
-namespace Qt3DRender {
-class QEffect;
-}
 
 namespace somod::runtime {
 class ArticulatedActor;
@@ -32,7 +24,7 @@ namespace somod::view {
 // pieces are built once and only their frames change), thick for the trunk and the limbs,
 // thin for the fingers, skin-coloured from the wrists on; the head a ball. The kinematic
 // actor, which has no skeleton, is a column of its height with a head, a nose where it
-// faces, and its two hands where the runtime puts them.
+// faces, and its two hands where the runtime puts them. A direct user, a real person, has no figure.
 class ActorFigure {
 public:
     ActorFigure(const runtime::SmartObjUser& user, Qt3DCore::QEntity* parent, Qt3DRender::QEffect* effect,

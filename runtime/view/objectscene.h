@@ -9,19 +9,10 @@
 #include <vector>
 
 #include "partgeometry.h"
+#include "qt3dforward.h"
 #include "rendermesh.h"
 #include "shading.h"
 #include "somod/common/smartobject.h"
-
-namespace Qt3DCore {
-class QBuffer;
-class QEntity;
-class QTransform;
-}  // namespace Qt3DCore
-namespace Qt3DRender {
-class QEffect;
-class QGeometryRenderer;
-}  // namespace Qt3DRender
 
 namespace somod::view {
 

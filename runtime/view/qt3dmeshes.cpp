@@ -6,6 +6,7 @@
 #include <Qt3DCore/QBuffer>
 #include <Qt3DCore/QEntity>
 #include <Qt3DCore/QGeometry>
+#include <Qt3DCore/QTransform>
 #include <Qt3DExtras/QPerVertexColorMaterial>
 #include <Qt3DRender/QGeometryRenderer>
 #include <cstring>
@@ -132,6 +133,21 @@ Lines axes(float length)
     lines.add({0, 0, 0}, {0, length, 0}, QColor(40, 170, 40));
     lines.add({0, 0, 0}, {0, 0, length}, QColor(40, 80, 230));
     return lines;
+}
+
+ShadedEntity makeShadedEntity(const RenderMesh& mesh, Qt3DRender::QEffect* effect, Qt3DCore::QBuffer* placement,
+                              const QColor& color, Qt3DCore::QEntity* parent)
+{
+    ShadedEntity made;
+    made.entity = new Qt3DCore::QEntity(parent);
+    made.transform = new Qt3DCore::QTransform(made.entity);
+    made.entity->addComponent(made.transform);
+    auto* renderer = makeRenderer(mesh, made.entity);
+    addInstancePlacements(renderer, placement);
+    renderer->setInstanceCount(1);
+    made.entity->addComponent(renderer);
+    made.color = addShadedMaterial(made.entity, effect, color);
+    return made;
 }
 
 }  // namespace somod::view

@@ -4,16 +4,9 @@
 #include <QVector3D>
 #include <vector>
 
+#include "qt3dforward.h"
 #include "rendermesh.h"
-
-namespace Qt3DCore {
-class QBuffer;
-class QEntity;
-class QNode;
-}  // namespace Qt3DCore
-namespace Qt3DRender {
-class QGeometryRenderer;
-}
+#include "shading.h"
 
 namespace somod::view {
 
@@ -25,6 +18,17 @@ Qt3DRender::QGeometryRenderer* makeRenderer(const RenderMesh& mesh, Qt3DCore::QN
 // (shading.h): `placements` holds one column-major 4x4 float matrix per instance; the
 // renderer's instance count says how many of them are drawn.
 void addInstancePlacements(Qt3DRender::QGeometryRenderer* renderer, Qt3DCore::QBuffer* placements);
+
+// An entity that draws `mesh` once with the shaded effect (shading.h), coloured `color`, placed by
+// its transform: the actors' pieces and the hands of direct interaction. `placement` holds the
+// one identity placement the effect's instanced vertex shader reads.
+struct ShadedEntity {
+    Qt3DCore::QEntity* entity = nullptr;
+    Qt3DCore::QTransform* transform = nullptr;
+    ShadedColor color;
+};
+ShadedEntity makeShadedEntity(const RenderMesh& mesh, Qt3DRender::QEffect* effect, Qt3DCore::QBuffer* placement,
+                              const QColor& color, Qt3DCore::QEntity* parent);
 
 // Coloured line segments (pairs of points), unlit.
 struct Lines {

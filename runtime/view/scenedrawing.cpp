@@ -15,6 +15,7 @@ SceneDrawing::SceneDrawing(Qt3DCore::QEntity* root, PartGeometry& geometry)
 {
     const QMatrix4x4 identity;
     identityPlacement_->setData(QByteArray(reinterpret_cast<const char*>(identity.constData()), 16 * sizeof(float)));
+    hands_ = std::make_unique<HandClueDrawing>(root_, effect_, identityPlacement_);
 }
 
 SceneDrawing::~SceneDrawing() = default;
@@ -25,6 +26,8 @@ void SceneDrawing::rebuild(const runtime::Scene& scene)
     rest_.clear();
     actors_.clear();
     warnings_.clear();
+    hands_->showClues({});
+    hands_->showHand(false);
     for (std::size_t i = 0; i < scene.instanceCount(); ++i) {
         const auto& instance = scene.instance(std::uint32_t(i));
         const auto& model = instance.definition().model();

@@ -7,16 +7,10 @@
 #include <vector>
 
 #include "actorfigure.h"
+#include "handclues.h"
 #include "objectscene.h"
 #include "partgeometry.h"
-
-namespace Qt3DCore {
-class QBuffer;
-class QEntity;
-}  // namespace Qt3DCore
-namespace Qt3DRender {
-class QEffect;
-}
+#include "qt3dforward.h"
 
 namespace somod::runtime {
 class Scene;
@@ -48,6 +42,9 @@ public:
     Bounds bounds() const;
     // The instance whose part is nearest along a ray, if any.
     std::optional<std::size_t> pickInstance(const QVector3D& origin, const QVector3D& direction) const;
+    // The hands of direct interaction, drawn with the same effect.
+    HandClueDrawing& hands() { return *hands_; }
+    const HandClueDrawing& hands() const { return *hands_; }
     // Parts shown as placeholders, and why, named by instance.
     const QStringList& warnings() const { return warnings_; }
 
@@ -59,6 +56,7 @@ private:
     std::vector<std::unique_ptr<ObjectScene>> objects_;
     std::vector<std::vector<QMatrix4x4>> rest_;  // by instance, each part's matrix at rest
     std::vector<std::unique_ptr<ActorFigure>> actors_;
+    std::unique_ptr<HandClueDrawing> hands_;
     QStringList warnings_;
 };
 

@@ -2,14 +2,7 @@
 
 #include <QColor>
 
-namespace Qt3DCore {
-class QEntity;
-class QNode;
-}  // namespace Qt3DCore
-namespace Qt3DRender {
-class QEffect;
-class QParameter;
-}  // namespace Qt3DRender
+#include "qt3dforward.h"
 
 namespace somod::view {
 

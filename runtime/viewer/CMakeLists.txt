@@ -1,7 +1,7 @@
 # soview, the runtime viewer (docs/soview.md): the runtime's Scene played and drawn with the drawing
 # library. Its window is a library that the GUI tests link.
 find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets)
-add_library(somod_viewer STATIC interactionpanel.cpp viewersession.cpp viewerwindow.cpp)
+add_library(somod_viewer STATIC directhand.cpp interactionpanel.cpp viewersession.cpp viewerwindow.cpp)
 set_target_properties(somod_viewer PROPERTIES AUTOMOC ON)
 target_include_directories(somod_viewer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(somod_viewer PUBLIC somod::view Qt6::Widgets PRIVATE nlohmann_json::nlohmann_json somod::options)

@@ -1,6 +1,9 @@
 #include "interactionpanel.h"
 
+#include <QCheckBox>
 #include <QComboBox>
+#include <QGroupBox>
+#include <QSpinBox>
 #include <QFormLayout>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -8,7 +11,8 @@
 #include <QPushButton>
 #include <QVBoxLayout>
 
-#include "somod/runtime/scene.h"
+#include "somod/runtime/directinteraction.h"
+#include "somod/runtime/scenario.h"
 
 namespace somod::viewer {
 
@@ -44,6 +48,31 @@ InteractionPanel::InteractionPanel(QWidget* parent) : QWidget(parent)
     floor->addWidget(walk_);
     layout->addLayout(floor);
 
+    auto* direct = new QGroupBox("Direct interaction", this);
+    auto* directForm = new QFormLayout(direct);
+    directHand_ = new QCheckBox("Virtual hand (H)", direct);
+    directHand_->setObjectName("directHand");
+    directHand_->setToolTip("The mouse moves the hand in the plane facing you, the wheel pushes it, Q/E and R/F turn it");
+    visibility_ = new QSpinBox(direct);
+    visibility_->setObjectName("visibility");
+    visibility_->setRange(50, 10000);
+    visibility_->setSingleStep(50);
+    visibility_->setSuffix(" mm");
+    visibility_->setValue(int(runtime::DirectInteractionOptions{}.visibilityMm));
+    activation_ = new QSpinBox(direct);
+    activation_->setObjectName("activation");
+    activation_->setRange(5, 1000);
+    activation_->setSingleStep(5);
+    activation_->setSuffix(" mm");
+    activation_->setValue(int(runtime::DirectInteractionOptions{}.activationMm));
+    directForm->addRow(directHand_);
+    directForm->addRow("Clues within", visibility_);
+    directForm->addRow("Triggers within", activation_);
+    layout->addWidget(direct);
+    connect(directHand_, &QCheckBox::toggled, this, &InteractionPanel::directHandToggled);
+    connect(visibility_, &QSpinBox::valueChanged, this, &InteractionPanel::distancesChanged);
+    connect(activation_, &QSpinBox::valueChanged, this, &InteractionPanel::distancesChanged);
+
     connect(start_, &QPushButton::clicked, this, &InteractionPanel::start);
     connect(interactions_, &QListWidget::itemDoubleClicked, this, &InteractionPanel::start);
     connect(objects_, &QComboBox::currentIndexChanged, this, [this] { shown_.clear(); });
@@ -57,8 +86,9 @@ InteractionPanel::InteractionPanel(QWidget* parent) : QWidget(parent)
     });
 }
 
-void InteractionPanel::reset(const runtime::Scene& scene)
+void InteractionPanel::reset(const runtime::ScenarioPlayer& player)
 {
+    const auto& scene = player.scene();
     objects_->clear();
     for (std::uint32_t i = 0; i < scene.instanceCount(); ++i)
         objects_->addItem(QString::fromStdString(scene.instance(i).name()));
@@ -66,15 +96,17 @@ void InteractionPanel::reset(const runtime::Scene& scene)
     actors_->addItem("(none: the object alone)");
     shown_.clear();
     disarm();
-    refresh(scene);
+    refresh(player);
     if (actors_->count() > 1)
         actors_->setCurrentIndex(1);
 }
 
-void InteractionPanel::refresh(const runtime::Scene& scene)
+void InteractionPanel::refresh(const runtime::ScenarioPlayer& player)
 {
-    while (actors_->count() - 1 < int(scene.userCount()))
-        actors_->addItem(QString::fromStdString(scene.user(std::uint32_t(actors_->count() - 1)).name()));
+    const auto& scene = player.scene();
+    const auto& actors = player.scenario().actors;
+    while (actors_->count() - 1 < int(actors.size()))
+        actors_->addItem(QString::fromStdString(actors[std::size_t(actors_->count() - 1)].name));
     const auto instance = object();
     std::vector<std::string> now;
     if (instance)
@@ -124,6 +156,26 @@ void InteractionPanel::disarm()
 {
     addActor_->setChecked(false);
     walk_->setChecked(false);
+}
+
+bool InteractionPanel::directHand() const
+{
+    return directHand_->isChecked();
+}
+
+void InteractionPanel::setDirectHand(bool on)
+{
+    directHand_->setChecked(on);
+}
+
+double InteractionPanel::visibility() const
+{
+    return visibility_->value();
+}
+
+double InteractionPanel::activation() const
+{
+    return activation_->value();
 }
 
 void InteractionPanel::start()

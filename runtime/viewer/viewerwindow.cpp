@@ -19,6 +19,7 @@
 #include <Qt3DExtras/Qt3DWindow>
 #include <cmath>
 
+#include "directhand.h"
 #include "interactionpanel.h"
 #include "partgeometry.h"
 #include "scenedrawing.h"
@@ -121,6 +122,11 @@ void ViewerWindow::createToolBar()
         connect(action, &QAction::triggered, this, [this, standard = standard] { setStandardView(standard); });
         viewMenu->addAction(action);
     }
+    auto* frameObject = camera->addAction("Frame object");
+    frameObject->setShortcut(Qt::Key_O);
+    frameObject->setToolTip("The object chosen in the interaction window (O)");
+    connect(frameObject, &QAction::triggered, this, &ViewerWindow::frameObject);
+    viewMenu->addAction(frameObject);
     auto* frame = camera->addAction("Frame all");
     frame->setShortcut(Qt::Key_F);
     connect(frame, &QAction::triggered, this, &ViewerWindow::frameAll);
@@ -132,6 +138,10 @@ void ViewerWindow::createToolBar()
     camera->addWidget(followBox_);
     for (auto* action : {playAction_, stepAction_})
         viewMenu->addAction(action);
+    auto* hand = viewMenu->addAction("Virtual hand");
+    hand->setObjectName("virtualHand");
+    hand->setShortcut(Qt::Key_H);
+    connect(hand, &QAction::triggered, this, [this] { setDirectHand(!handOn_); });
 }
 
 void ViewerWindow::createPanel()
@@ -169,6 +179,14 @@ void ViewerWindow::createPanel()
     interactionDock->setWidget(interaction_);
     addDockWidget(Qt::LeftDockWidgetArea, interactionDock);
     resizeDocks({dock, interactionDock}, {380, 240}, Qt::Horizontal);
+    connect(interaction_, &InteractionPanel::directHandToggled, this, &ViewerWindow::setDirectHand);
+    connect(interaction_, &InteractionPanel::distancesChanged, this, [this] {
+        if (hand_) {
+            hand_->interaction().options() = {interaction_->visibility(), interaction_->activation()};
+            hand_->update();
+            showHands();
+        }
+    });
     connect(interaction_, &InteractionPanel::startRequested, this,
             [this](std::size_t object, const QString& name, std::optional<std::size_t> actor) {
                 startInteraction(object, name, actor);
@@ -181,11 +199,13 @@ bool ViewerWindow::open(const std::vector<std::filesystem::path>& files, std::ve
     if (!player)
         return false;
     pause();
+    interaction_->setDirectHand(false);
+    hand_.reset();  // its user was the old scene's
     player_ = std::move(player);
     requests_->clear();
     variables_->clear();
     drawing_->rebuild(player_->scene());
-    interaction_->reset(player_->scene());
+    interaction_->reset(*player_);
     view_->markChanged();
     setWindowTitle(QString("%1 - soview").arg(QString::fromStdString(files.front().filename().string())));
     rebuildFollowList();
@@ -243,12 +263,15 @@ void ViewerWindow::stepFrame()
 {
     if (!player_)
         return;
+    if (handOn_)
+        hand_->update();
     if (player_->finished()) {
         player_->scene().step();
     } else {
         player_->advance();
-        // Where `sotool play` would stop: the requests have all ended.
-        if (player_->finished())
+        // Where `sotool play` would stop: the requests have all ended (a scenario with none,
+        // objects alone, plays on).
+        if (player_->finished() && !player_->scenario().requests.empty())
             pause();
     }
     showFrame();
@@ -276,7 +299,8 @@ void ViewerWindow::showFrame()
                              .arg(player_->finished() ? "  finished" : ""));
     updatePanel();
     updateThreads();
-    interaction_->refresh(scene);
+    showHands();
+    interaction_->refresh(*player_);
     emit frameShown(scene.frame());
 }
 
@@ -320,6 +344,65 @@ void ViewerWindow::updatePanel()
     }
 }
 
+void ViewerWindow::setDirectHand(bool on)
+{
+    if (on && !hand_ && player_) {
+        hand_ = std::make_unique<DirectHand>(player_->scene(), camera_.eye(), camera_.target);
+        hand_->interaction().options() = {interaction_->visibility(), interaction_->activation()};
+    }
+    handOn_ = on && hand_;
+    if (interaction_->directHand() != handOn_)
+        interaction_->setDirectHand(handOn_);
+    if (handOn_)
+        hand_->update();
+    showHands();
+}
+
+void ViewerWindow::showHands()
+{
+    auto& hands = drawing_->hands();
+    hands.showHand(handOn_, handOn_ ? hand_->frame() : QMatrix4x4());
+    hands.showClues(handOn_ ? hand_->clues() : std::vector<view::HandClueDrawing::Clue>{});
+    view_->markChanged();
+}
+
+// The virtual hand's share of the mouse and keys: moves without a button move it, the wheel
+// pushes it along the view, Q/E and R/F turn it. True when the event was the hand's.
+bool ViewerWindow::handEvent(QEvent* event)
+{
+    if (!handOn_)
+        return false;
+    const QVector3D forward = (camera_.target - camera_.eye()).normalized();
+    switch (event->type()) {
+    case QEvent::MouseMove: {
+        const auto* mouse = static_cast<QMouseEvent*>(event);
+        if (mouse->buttons() != Qt::NoButton)
+            return false;
+        QVector3D origin, direction;
+        camera_.ray(mouse->position(), origin, direction);
+        hand_->moveAlongRay(origin, direction, forward);
+        break;
+    }
+    case QEvent::Wheel:
+        hand_->push(forward, 50.f * float(static_cast<QWheelEvent*>(event)->angleDelta().y()) / 120.f);
+        break;
+    case QEvent::KeyPress: {
+        const int key = static_cast<QKeyEvent*>(event)->key();
+        if (key == Qt::Key_Q || key == Qt::Key_E)
+            hand_->turn(key == Qt::Key_Q ? 15.f : -15.f, 0);
+        else if (key == Qt::Key_R || key == Qt::Key_F)
+            hand_->turn(0, key == Qt::Key_R ? 15.f : -15.f);
+        else
+            return false;
+        break;
+    }
+    default: return false;
+    }
+    hand_->update();
+    showHands();
+    return true;
+}
+
 void ViewerWindow::updateThreads()
 {
     const auto& scene = player_->scene();
@@ -358,10 +441,9 @@ bool ViewerWindow::startInteraction(std::size_t object, const QString& interacti
         statusBar()->showMessage(QString::fromStdString(error));
         return false;
     }
-    statusBar()->showMessage(QString("%1 asked for %2").arg(actor ? QString::fromStdString(player_->scene().user(
-                                                                        std::uint32_t(*actor)).name())
-                                                                  : QString("nobody"),
-                                                              interaction));
+    const auto& actors = player_->scenario().actors;
+    statusBar()->showMessage(
+        QString("%1 asked for %2").arg(actor ? QString::fromStdString(actors[*actor].name) : QString("nobody"), interaction));
     return true;
 }
 
@@ -424,7 +506,11 @@ bool ViewerWindow::saveScenario(const QString& path, QString& error)
         error = QString::fromStdString(why);
         return false;
     }
-    statusBar()->showMessage("saved " + path);
+    statusBar()->showMessage("saved " + path +
+                             (hand_ && hand_->started() > 0
+                                  ? QString(" (without the %1 interactions of the virtual hand: a scenario has no direct users)")
+                                        .arg(hand_->started())
+                                  : QString()));
     return true;
 }
 
@@ -491,6 +577,21 @@ void ViewerWindow::frameAll()
     updateCamera();
 }
 
+void ViewerWindow::frameObject()
+{
+    const auto object = interaction_->object();
+    if (!object || *object >= drawing_->objectCount())
+        return;
+    view::Bounds bounds;
+    for (const auto& item : drawing_->object(*object).items())
+        bounds.add(drawing_->object(*object).bounds(item));
+    if (bounds.empty)
+        return;
+    followed_ = -1;
+    camera_.frame(bounds);
+    updateCamera();
+}
+
 void ViewerWindow::updateCamera()
 {
     view_->applyCamera(camera_);
@@ -521,6 +622,8 @@ bool ViewerWindow::eventFilter(QObject* watched, QEvent* event)
 {
     if (watched != view_->window())
         return QMainWindow::eventFilter(watched, event);
+    if (handEvent(event))
+        return true;
     switch (event->type()) {
     case QEvent::MouseButtonPress:
         container_->setFocus();

@@ -30,6 +30,7 @@ class ViewWindow;
 
 namespace somod::viewer {
 
+class DirectHand;
 class InteractionPanel;
 
 // soview's window (docs/soview.md; thesis chapter 6, ACE's viewer): the simulation drawn in 3D,
@@ -69,11 +70,17 @@ public:
     // The point of the floor (y = 0) under a pixel of the 3D view, if it looks at the floor there.
     std::optional<QVector3D> floorPoint(const QPointF& pixel) const;
     InteractionPanel& interactionPanel() const { return *interaction_; }
+    // Direct interaction: the person's virtual hand (a direct user of the scene, added the
+    // first time) on or off; null while off.
+    void setDirectHand(bool on);
+    DirectHand* directHand() const { return handOn_ ? hand_.get() : nullptr; }
 
     // -1: the free camera; else the actor the camera follows.
     void follow(int actor);
     void setStandardView(view::OrbitCamera::Standard standard);
     void frameAll();
+    // The chosen object (the interaction window's) filling the view.
+    void frameObject();
 
     const runtime::ScenarioPlayer& player() const { return *player_; }
     const view::SceneDrawing& drawing() const { return *drawing_; }
@@ -97,6 +104,8 @@ private:
     void updatePanel();
     void updateThreads();
     void click(const QPointF& pixel);
+    void showHands();
+    bool handEvent(QEvent* event);
     void rebuildFollowList();
 
     std::unique_ptr<view::ViewWindow> view_;
@@ -119,6 +128,8 @@ private:
     QTreeWidget* variables_ = nullptr;
     QTreeWidget* threads_ = nullptr;
     InteractionPanel* interaction_ = nullptr;
+    std::unique_ptr<DirectHand> hand_;
+    bool handOn_ = false;
 };
 
 }  // namespace somod::viewer

@@ -1,6 +1,7 @@
 // soview used as a person would (docs/soview.md): open the computer scenario, play it with the
 // tool bar, watch the actor's hand reach the floppy, follow the actor; bad files get diagnostics.
 #include <QAction>
+#include <QCheckBox>
 #include <QComboBox>
 #include <QFile>
 #include <QLabel>
@@ -16,7 +17,9 @@
 #include "scenedrawing.h"
 #include "somod/runtime/actor/articulatedactor.h"
 #include "somod/runtime/scenario.h"
+#include "directhand.h"
 #include "viewerwindow.h"
+#include "somod/runtime/directinteraction.h"
 
 using namespace somod;
 
@@ -93,6 +96,7 @@ private slots:
     void theInteractionWindowRunsTheFloppyScriptAndSavesItAsAScenario();
     void clicksChooseObjectsPlaceActorsAndSendThemWalking();
     void theThreadsPanelShowsTheInstructionEachThreadIsAt();
+    void theVirtualHandOpensAClosedDrawerAtItsClue();
     void aMissingObjectFileIsADiagnostic();
     void aMalformedScenarioIsADiagnosticWithLineAndColumn();
 };
@@ -372,6 +376,74 @@ void SoviewTest::theThreadsPanelShowsTheInstructionEachThreadIsAt()
     while (!window.player().finished())
         window.stepFrame();
     QCOMPARE(threads->topLevelItemCount(), 0);
+}
+
+void SoviewTest::theVirtualHandOpensAClosedDrawerAtItsClue()
+{
+    viewer::ViewerWindow window;
+    QVERIFY(openAndShow(window, {source("templates/desk/desk.so")}));
+    window.setStandardView(view::OrbitCamera::Standard::Front);
+    window.frameAll();
+    // The virtual hand, turned on as a person would.
+    QTest::mouseClick(window.findChild<QCheckBox*>("directHand"), Qt::LeftButton);
+    auto* hand = window.directHand();
+    QVERIFY(hand);
+    const auto& scene = window.player().scene();
+    const auto& definition = scene.instance(0).definition();
+    const auto open1 = *definition.behavior("open_1");
+    const auto close1 = *definition.behavior("close_1");
+    const auto task = runtime::DirectInteraction::clueOf(scene, 0, open1);
+    QVERIFY(task);
+    const Eigen::Vector3d at = scene.gestureTarget(*task).translation();
+    const QVector3D clue(float(at.x()), float(at.y()), float(at.z()));
+    auto showing = [&](std::uint32_t behavior) {
+        for (const auto& c : hand->interaction().clues())
+            if (c.behavior == behavior && !c.current)
+                return true;
+        return false;
+    };
+
+    // 250 mm to the side of the first drawer's handle: its open clue shows (drawn), its close
+    // clue does not (the drawer is closed), nothing starts.
+    const QVector3D forward = (window.camera().target - window.camera().eye()).normalized();
+    const QVector3D right = QVector3D::crossProduct(forward, window.camera().up()).normalized();
+    hand->moveTo(clue + right * 250);
+    window.stepFrame();
+    QVERIFY(showing(open1));
+    QVERIFY(!showing(close1));
+    QVERIFY(window.drawing().hands().shownClues() >= 1);
+    QCOMPARE(window.drawing().hands().shownClues(), hand->interaction().clues().size());
+    QVERIFY(!hand->interaction().running());
+    // The picture: the desk from the side, its clues on the drawers, the hand beside the first.
+    const auto camera = window.camera();
+    window.setStandardView(view::OrbitCamera::Standard::Iso);
+    window.frameObject();
+    QVERIFY(saveShot(window, "soview-hand-clues"));
+    window.setStandardView(view::OrbitCamera::Standard::Front);
+    window.frameAll();
+    QCOMPARE(window.camera().eye(), camera.eye());
+
+    // The mouse moves the hand onto the clue (in the plane facing the camera): open_1 starts.
+    QTest::mouseMove(window.renderWindow(), pixelOf(window, clue));
+    QTRY_VERIFY(hand->position().distanceToPoint(clue) < 20);
+    QVERIFY(hand->interaction().running());
+    const auto started = *hand->interaction().running();
+    QCOMPARE(scene.requestState(started).behavior, open1);
+    for (int i = 0; i < 300 && !scene.requestState(started).ended_(); ++i)
+        window.stepFrame();
+    QCOMPARE(runtime::toString(scene.requestState(started).status), std::string_view("done"));
+    for (int i = 0; i < 100; ++i)
+        window.stepFrame();  // the drawer's command to its end
+    const auto openVariable = *definition.names().find(FeatureKind::Variable, "open_1");
+    QCOMPARE(scene.instance(0).variables[openVariable], 1.0);
+    // Open now: its close clue shows on the drawer, its open clue is gone.
+    hand->moveTo(clue + right * 250);
+    window.stepFrame();
+    QVERIFY(showing(close1));
+    QVERIFY(!showing(open1));
+    window.setStandardView(view::OrbitCamera::Standard::Iso);
+    window.frameObject();
+    QVERIFY(saveShot(window, "soview-hand-clues-open"));
 }
 
 void SoviewTest::aMissingObjectFileIsADiagnostic()
