@@ -2,6 +2,7 @@
 
 #include <Qt3DCore/QEntity>
 #include <Qt3DCore/QTransform>
+#include <Qt3DRender/QParameter>
 #include <QtMath>
 #include <algorithm>
 
@@ -32,9 +33,8 @@ float boneRadius(double length, bool hand)
 
 }  // namespace
 
-ActorFigure::ActorFigure(const runtime::SmartObjUser& user, Qt3DCore::QEntity* parent, Qt3DRender::QEffect* effect,
-                         Qt3DCore::QBuffer* identityPlacement)
-    : root_(new Qt3DCore::QEntity(parent)), effect_(effect), identityPlacement_(identityPlacement)
+ActorFigure::ActorFigure(const runtime::SmartObjUser& user, Qt3DCore::QEntity* parent, const ActorShading& shading)
+    : root_(new Qt3DCore::QEntity(parent)), shading_(shading)
 {
     if (const auto* articulated = dynamic_cast<const runtime::ArticulatedActor*>(&user))
         buildSkeleton(*articulated);
@@ -48,17 +48,30 @@ ActorFigure::~ActorFigure()
     delete root_;
 }
 
-void ActorFigure::addPiece(RenderMesh mesh, int joint)
+void ActorFigure::addPiece(RenderMesh mesh)
 {
     mesh.computeBounds();
     Piece piece;
     piece.mesh = std::make_shared<const RenderMesh>(std::move(mesh));
-    piece.joint = joint;
-    const auto made = makeShadedEntity(*piece.mesh, effect_, identityPlacement_, piece.mesh->color, root_);
-    piece.entity = made.entity;
+    const auto made = makeShadedEntity(*piece.mesh, shading_.effect, shading_.identityPlacement, piece.mesh->color, root_);
     piece.transform = made.transform;
     pieces_.push_back(piece);
 }
+
+namespace {
+
+// `piece` appended to `into`, its vertices moving with joint slot `slot`.
+void append(RenderMesh& into, const RenderMesh& piece, int slot)
+{
+    const auto base = std::uint32_t(into.vertexCount());
+    into.positions.insert(into.positions.end(), piece.positions.begin(), piece.positions.end());
+    into.normals.insert(into.normals.end(), piece.normals.begin(), piece.normals.end());
+    into.joints.insert(into.joints.end(), piece.vertexCount(), float(slot));
+    for (const auto index : piece.triangles)
+        into.triangles.push_back(base + index);
+}
+
+}  // namespace
 
 void ActorFigure::buildSkeleton(const runtime::ArticulatedActor& actor)
 {
@@ -72,6 +85,7 @@ void ActorFigure::buildSkeleton(const runtime::ArticulatedActor& actor)
                 return true;
         return false;
     };
+    RenderMesh body, skin;  // the pieces of each colour, drawn at once
     for (int j = 0; j < skeleton.jointCount(); ++j) {
         MeshBuilder builder;
         const bool hand = inHand(j) || std::find(roles.wrist.begin(), roles.wrist.end(), j) != roles.wrist.end();
@@ -85,17 +99,31 @@ void ActorFigure::buildSkeleton(const runtime::ArticulatedActor& actor)
                 continue;
             const float radius = boneRadius(length, hand);
             const QVector3D to = toQt(offset);
-            builder.cylinder({}, to, radius, radius * 0.85f, hand ? 6 : 10);
-            builder.sphere(to, radius * 0.85f, hand ? 3 : 5);
+            builder.smoothTube({}, to, radius, radius * 0.85f, hand ? 5 : 8);
+            builder.smoothBall(to, radius * 0.85f, hand ? 2 : 4);
             any = true;
         }
         if (j == top)
-            builder.sphere({0, -95, 0}, 105, 8);  // the head, under the top of the skull
+            builder.smoothBall({0, -95, 0}, 105, 7);  // the head, under the top of the skull
         else if (!any && !hand)
             continue;
         if (j == 0)
-            builder.sphere({}, 70, 6);  // the pelvis
-        addPiece(builder.build(hand ? skinColor() : bodyColor()), j);
+            builder.smoothBall({}, 70, 5);  // the pelvis
+        if (int(pieces_.size()) == maxSkinJoints)
+            break;  // more pieces than the skinned effect moves: the rest are not drawn
+        Piece piece;
+        piece.mesh = std::make_shared<const RenderMesh>(builder.build(hand ? skinColor() : bodyColor()));
+        piece.joint = j;
+        append(hand ? skin : body, *piece.mesh, int(pieces_.size()));
+        pieces_.push_back(piece);
+    }
+    jointFrames_ = QVariantList(qsizetype(pieces_.size()), QMatrix4x4());
+    for (const auto& [mesh, color] : {std::pair{&body, bodyColor()}, std::pair{&skin, skinColor()}}) {
+        mesh->computeBounds();
+        // The joints' parameter goes in with the material: added to a material already in the scene,
+        // Qt3D 6.4's parameter gathering crashed.
+        jointParameters_.push_back(new Qt3DRender::QParameter(QStringLiteral("joints[0]"), jointFrames_));
+        makeShadedEntity(*mesh, shading_.skinned, shading_.identityPlacement, color, root_, jointParameters_.back());
     }
 }
 
@@ -106,11 +134,11 @@ void ActorFigure::buildKinematic()
     body.cylinder({0, 0, 0}, {0, 1450, 0}, 170, 150, 16);
     body.sphere({0, 1600, 0}, 110, 8);
     body.box({-25, 1560, 90}, {25, 1610, 150});
-    addPiece(body.build(bodyColor()), -1);
+    addPiece(body.build(bodyColor()));
     for (int side = 0; side < 2; ++side) {
         MeshBuilder hand;
         hand.sphere({}, 45, 5);
-        addPiece(hand.build(skinColor()), -1);
+        addPiece(hand.build(skinColor()));
     }
 }
 
@@ -119,8 +147,12 @@ void ActorFigure::update(const runtime::SmartObjUser& user, const runtime::World
     if (const auto* articulated = dynamic_cast<const runtime::ArticulatedActor*>(&user)) {
         std::vector<Eigen::Isometry3d> frames;
         articulated->skeleton().forward(articulated->pose().root, articulated->pose().angles, frames);
-        for (auto& piece : pieces_)
-            piece.world = toQtMatrix(frames[std::size_t(piece.joint)].matrix());
+        for (std::size_t p = 0; p < pieces_.size(); ++p) {
+            pieces_[p].world = toQtMatrix(frames[std::size_t(pieces_[p].joint)].matrix());
+            jointFrames_[qsizetype(p)] = pieces_[p].world;
+        }
+        for (auto* parameter : jointParameters_)
+            parameter->setValue(jointFrames_);
         const int top = articulated->kit().model->body.top;
         head_ = toQt(frames[std::size_t(top >= 0 ? top : 0)].translation());
     } else if (!pieces_.empty()) {
@@ -140,7 +172,8 @@ void ActorFigure::update(const runtime::SmartObjUser& user, const runtime::World
     if (pieces_.empty())  // a direct user: a person's eyes, about
         head_ = toQt(user.position()) + QVector3D(0, 1650, 0);
     for (auto& piece : pieces_)
-        piece.transform->setMatrix(piece.world);
+        if (piece.transform)
+            piece.transform->setMatrix(piece.world);
 }
 
 Bounds ActorFigure::bounds() const

@@ -2,6 +2,7 @@
 
 #include <QColor>
 #include <QMatrix4x4>
+#include <QVariantList>
 #include <memory>
 #include <vector>
 
@@ -18,17 +19,26 @@ class World;
 
 namespace somod::view {
 
-// One actor of a simulation drawn from the runtime's state (docs/view.md, "Actors"). The
-// articulated actor is its skeleton: for each joint a piece in that joint's world frame, a
-// capsule from it to each child joint (the offset is fixed in the parent's frame, so the
-// pieces are built once and only their frames change), thick for the trunk and the limbs,
-// thin for the fingers, skin-coloured from the wrists on; the head a ball. The kinematic
+// What the actors are drawn with: the shaded effect, its skinned variant, and the one
+// identity placement both read (shading.h).
+struct ActorShading {
+    Qt3DRender::QEffect* effect = nullptr;
+    Qt3DRender::QEffect* skinned = nullptr;
+    Qt3DCore::QBuffer* identityPlacement = nullptr;
+};
+
+// One actor of a simulation drawn from the runtime's state (docs/view.md, "Drawing a
+// simulation"). The articulated actor is its skeleton: for each joint a piece in that joint's
+// world frame, a capsule from it to each child joint (the offset is fixed in the parent's frame,
+// so the pieces are built once and only their frames change), thick for the trunk and the limbs,
+// thin for the fingers, skin-coloured from the wrists on; the head a ball. The pieces of one
+// colour are one mesh drawn with the skinned effect, each vertex moving with its piece's joint
+// (two draws an actor, not one a piece: what an actor costs is its pieces' count). The kinematic
 // actor, which has no skeleton, is a column of its height with a head, a nose where it
 // faces, and its two hands where the runtime puts them. A direct user, a real person, has no figure.
 class ActorFigure {
 public:
-    ActorFigure(const runtime::SmartObjUser& user, Qt3DCore::QEntity* parent, Qt3DRender::QEffect* effect,
-                Qt3DCore::QBuffer* identityPlacement);
+    ActorFigure(const runtime::SmartObjUser& user, Qt3DCore::QEntity* parent, const ActorShading& shading);
     ~ActorFigure();
     ActorFigure(const ActorFigure&) = delete;
     ActorFigure& operator=(const ActorFigure&) = delete;
@@ -37,8 +47,7 @@ public:
     void update(const runtime::SmartObjUser& user, const runtime::World& world);
     // Where each piece is drawn now, and what it shows (tests and picking read them).
     struct Piece {
-        Qt3DCore::QEntity* entity = nullptr;
-        Qt3DCore::QTransform* transform = nullptr;
+        Qt3DCore::QTransform* transform = nullptr;  // the kinematic actor's: an entity a piece
         SharedMesh mesh;
         QMatrix4x4 world;
         int joint = -1;  // the skeleton joint whose frame it is in; -1 for the kinematic actor's
@@ -53,15 +62,17 @@ public:
     static QColor skinColor() { return {225, 175, 140}; }
 
 private:
-    void addPiece(RenderMesh mesh, int joint);
+    void addPiece(RenderMesh mesh);
     void buildSkeleton(const runtime::ArticulatedActor& actor);
     void buildKinematic();
 
     Qt3DCore::QEntity* root_;
-    Qt3DRender::QEffect* effect_;
-    Qt3DCore::QBuffer* identityPlacement_;
+    ActorShading shading_;
     std::vector<Piece> pieces_;
-    std::vector<QMatrix4x4> joints_;  // scratch: the joints' world frames
+    // The articulated actor's pieces' frames, as the skinned meshes' `joints` uniform (a piece
+    // is its index there), for each of the two meshes.
+    std::vector<Qt3DRender::QParameter*> jointParameters_;
+    QVariantList jointFrames_;
     QVector3D head_;
 };
 

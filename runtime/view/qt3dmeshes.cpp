@@ -24,7 +24,7 @@ QByteArray bytesOf(const std::vector<T>& values)
 }
 
 Qt3DCore::QAttribute* vertexAttribute(Qt3DCore::QGeometry* geometry, const QString& name, const QByteArray& data,
-                                      uint count)
+                                      uint count, uint size = 3)
 {
     auto* buffer = new Qt3DCore::QBuffer(geometry);
     buffer->setData(data);
@@ -32,9 +32,9 @@ Qt3DCore::QAttribute* vertexAttribute(Qt3DCore::QGeometry* geometry, const QStri
     attribute->setName(name);
     attribute->setAttributeType(Qt3DCore::QAttribute::VertexAttribute);
     attribute->setVertexBaseType(Qt3DCore::QAttribute::Float);
-    attribute->setVertexSize(3);
+    attribute->setVertexSize(size);
     attribute->setBuffer(buffer);
-    attribute->setByteStride(3 * sizeof(float));
+    attribute->setByteStride(size * sizeof(float));
     attribute->setCount(count);
     geometry->addAttribute(attribute);
     return attribute;
@@ -50,6 +50,8 @@ Qt3DRender::QGeometryRenderer* makeRenderer(const RenderMesh& mesh, Qt3DCore::QN
     auto* positions =
         vertexAttribute(geometry, Qt3DCore::QAttribute::defaultPositionAttributeName(), bytesOf(mesh.positions), count);
     vertexAttribute(geometry, Qt3DCore::QAttribute::defaultNormalAttributeName(), bytesOf(mesh.normals), count);
+    if (!mesh.joints.empty())
+        vertexAttribute(geometry, QStringLiteral("vertexJoint"), bytesOf(mesh.joints), count, 1);
     auto* indexBuffer = new Qt3DCore::QBuffer(geometry);
     indexBuffer->setData(bytesOf(mesh.triangles));
     auto* indices = new Qt3DCore::QAttribute(geometry);
@@ -136,7 +138,7 @@ Lines axes(float length)
 }
 
 ShadedEntity makeShadedEntity(const RenderMesh& mesh, Qt3DRender::QEffect* effect, Qt3DCore::QBuffer* placement,
-                              const QColor& color, Qt3DCore::QEntity* parent)
+                              const QColor& color, Qt3DCore::QEntity* parent, Qt3DRender::QParameter* extra)
 {
     ShadedEntity made;
     made.entity = new Qt3DCore::QEntity(parent);
@@ -146,7 +148,7 @@ ShadedEntity makeShadedEntity(const RenderMesh& mesh, Qt3DRender::QEffect* effec
     addInstancePlacements(renderer, placement);
     renderer->setInstanceCount(1);
     made.entity->addComponent(renderer);
-    made.color = addShadedMaterial(made.entity, effect, color);
+    made.color = addShadedMaterial(made.entity, effect, color, extra);
     return made;
 }
 

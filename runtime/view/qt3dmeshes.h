@@ -28,7 +28,7 @@ struct ShadedEntity {
     ShadedColor color;
 };
 ShadedEntity makeShadedEntity(const RenderMesh& mesh, Qt3DRender::QEffect* effect, Qt3DCore::QBuffer* placement,
-                              const QColor& color, Qt3DCore::QEntity* parent);
+                              const QColor& color, Qt3DCore::QEntity* parent, Qt3DRender::QParameter* extra = nullptr);
 
 // Coloured line segments (pairs of points), unlit.
 struct Lines {

@@ -30,6 +30,7 @@ struct RenderMesh {
     std::vector<float> positions;
     std::vector<float> normals;
     std::vector<std::uint32_t> triangles;
+    std::vector<float> joints;  // empty, or per vertex the joint it moves with (a skinned effect's)
     QColor color{170, 170, 170};
     Bounds bounds;
     bool placeholder = false;  // the part's file could not be shown: a box stands in

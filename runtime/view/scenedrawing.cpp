@@ -10,12 +10,14 @@
 namespace somod::view {
 
 SceneDrawing::SceneDrawing(Qt3DCore::QEntity* root, PartGeometry& geometry)
-    : root_(root), geometry_(geometry), effect_(makeShadedEffect(40, QColor(40, 40, 40), root)),
-      identityPlacement_(new Qt3DCore::QBuffer(root))
+    : root_(root), geometry_(geometry),
+      shading_{makeShadedEffect(40, QColor(40, 40, 40), root), makeShadedEffect(40, QColor(40, 40, 40), root, true),
+               new Qt3DCore::QBuffer(root)}
 {
     const QMatrix4x4 identity;
-    identityPlacement_->setData(QByteArray(reinterpret_cast<const char*>(identity.constData()), 16 * sizeof(float)));
-    hands_ = std::make_unique<HandClueDrawing>(root_, effect_, identityPlacement_);
+    shading_.identityPlacement->setData(
+        QByteArray(reinterpret_cast<const char*>(identity.constData()), 16 * sizeof(float)));
+    hands_ = std::make_unique<HandClueDrawing>(root_, shading_.effect, shading_.identityPlacement);
 }
 
 SceneDrawing::~SceneDrawing() = default;
@@ -52,7 +54,7 @@ void SceneDrawing::update(const runtime::Scene& scene)
     }
     while (actors_.size() < scene.userCount())
         actors_.push_back(
-            std::make_unique<ActorFigure>(scene.user(std::uint32_t(actors_.size())), root_, effect_, identityPlacement_));
+            std::make_unique<ActorFigure>(scene.user(std::uint32_t(actors_.size())), root_, shading_));
     for (std::size_t u = 0; u < actors_.size(); ++u)
         actors_[u]->update(scene.user(std::uint32_t(u)), scene);
 }

@@ -51,8 +51,7 @@ public:
 private:
     Qt3DCore::QEntity* root_;
     PartGeometry& geometry_;
-    Qt3DRender::QEffect* effect_;
-    Qt3DCore::QBuffer* identityPlacement_;
+    ActorShading shading_;
     std::vector<std::unique_ptr<ObjectScene>> objects_;
     std::vector<std::vector<QMatrix4x4>> rest_;  // by instance, each part's matrix at rest
     std::vector<std::unique_ptr<ActorFigure>> actors_;

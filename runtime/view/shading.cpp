@@ -39,6 +39,10 @@ in vec4 placementColumn0;
 in vec4 placementColumn1;
 in vec4 placementColumn2;
 in vec4 placementColumn3;
+#ifdef SKINNED
+in float vertexJoint;
+uniform mat4 joints[MAX_JOINTS];
+#endif
 uniform mat4 modelMatrix;
 uniform mat3 modelNormalMatrix;
 uniform mat4 viewProjectionMatrix;
@@ -51,8 +55,15 @@ out vec3 lit;
 void main()
 {
     mat4 placement = mat4(placementColumn0, placementColumn1, placementColumn2, placementColumn3);
+#ifdef SKINNED
+    // Rigid pieces: each vertex moves with one joint's frame.
+    mat4 joint = joints[int(vertexJoint + 0.5)];
+    vec4 world = placement * modelMatrix * joint * vec4(vertexPosition, 1.0);
+    vec3 n = normalize(mat3(placement) * modelNormalMatrix * mat3(joint) * vertexNormal);
+#else
     vec4 world = placement * modelMatrix * vec4(vertexPosition, 1.0);
     vec3 n = normalize(mat3(placement) * modelNormalMatrix * vertexNormal);
+#endif
     vec3 view = normalize(eyePosition - world.xyz);
     vec3 diffuse = vec3(0.0);
     vec3 specular = vec3(0.0);
@@ -80,14 +91,17 @@ void main()
 }
 )";
 
-QByteArray shader(const char* body, bool withLights)
+QByteArray shader(const char* body, bool withLights, bool skinned)
 {
-    return QByteArray("#version 150 core\n") + (withLights ? lightUniforms : "") + body;
+    QByteArray text("#version 150 core\n");
+    if (skinned)
+        text += "#define SKINNED\n#define MAX_JOINTS " + QByteArray::number(maxSkinJoints) + "\n";
+    return text + (withLights ? lightUniforms : "") + body;
 }
 
 }  // namespace
 
-Qt3DRender::QEffect* makeShadedEffect(float shininess, const QColor& specular, Qt3DCore::QNode* parent)
+Qt3DRender::QEffect* makeShadedEffect(float shininess, const QColor& specular, Qt3DCore::QNode* parent, bool skinned)
 {
     using namespace Qt3DRender;
     auto* effect = new QEffect(parent);
@@ -101,8 +115,8 @@ Qt3DRender::QEffect* makeShadedEffect(float shininess, const QColor& specular, Q
         technique->graphicsApiFilter()->setMinorVersion(2);
         auto* pass = new QRenderPass(technique);
         auto* program = new QShaderProgram(pass);
-        program->setVertexShaderCode(shader(vertexShader, true));
-        program->setFragmentShaderCode(shader(fragmentShader, false));
+        program->setVertexShaderCode(shader(vertexShader, true, skinned));
+        program->setFragmentShaderCode(shader(fragmentShader, false, false));
         pass->setShaderProgram(program);
         technique->addRenderPass(pass);
         effect->addTechnique(technique);
@@ -123,7 +137,8 @@ QColor ShadedColor::color() const
     return diffuse->value().value<QColor>();
 }
 
-ShadedColor addShadedMaterial(Qt3DCore::QEntity* entity, Qt3DRender::QEffect* effect, const QColor& color)
+ShadedColor addShadedMaterial(Qt3DCore::QEntity* entity, Qt3DRender::QEffect* effect, const QColor& color,
+                              Qt3DRender::QParameter* extra)
 {
     auto* material = new Qt3DRender::QMaterial(entity);
     material->setEffect(effect);
@@ -131,6 +146,8 @@ ShadedColor addShadedMaterial(Qt3DCore::QEntity* entity, Qt3DRender::QEffect* ef
                              new Qt3DRender::QParameter(QStringLiteral("ka"), QColor(), material)};
     material->addParameter(shaded.diffuse);
     material->addParameter(shaded.ambient);
+    if (extra)
+        material->addParameter(extra);
     entity->addComponent(material);
     shaded.set(color);
     return shaded;

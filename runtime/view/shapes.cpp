@@ -22,12 +22,58 @@ constexpr float graspOffset = 120;  // mm from the wrist to where the fingers cl
 
 void MeshBuilder::triangle(const QVector3D& a, const QVector3D& b, const QVector3D& c, const QVector3D& normal)
 {
-    const auto base = static_cast<std::uint32_t>(mesh_.vertexCount());
-    for (const auto& p : {a, b, c}) {
-        mesh_.positions.insert(mesh_.positions.end(), {p.x(), p.y(), p.z()});
-        mesh_.normals.insert(mesh_.normals.end(), {normal.x(), normal.y(), normal.z()});
+    mesh_.triangles.insert(mesh_.triangles.end(), {vertex(a, normal), vertex(b, normal), vertex(c, normal)});
+}
+
+std::uint32_t MeshBuilder::vertex(const QVector3D& p, const QVector3D& n)
+{
+    const auto index = static_cast<std::uint32_t>(mesh_.vertexCount());
+    mesh_.positions.insert(mesh_.positions.end(), {p.x(), p.y(), p.z()});
+    mesh_.normals.insert(mesh_.normals.end(), {n.x(), n.y(), n.z()});
+    return index;
+}
+
+MeshBuilder& MeshBuilder::smoothTube(const QVector3D& from, const QVector3D& to, float radius, float toRadius, int sides)
+{
+    const QVector3D axis = (to - from).normalized();
+    const auto [u, v] = basisAround(axis);
+    const auto first = static_cast<std::uint32_t>(mesh_.vertexCount());
+    for (int i = 0; i < sides; ++i) {
+        const float a = 2 * float(M_PI) * float(i) / float(sides);
+        const QVector3D d = u * std::cos(a) + v * std::sin(a);
+        vertex(from + d * radius, d);
+        vertex(to + d * toRadius, d);
     }
-    mesh_.triangles.insert(mesh_.triangles.end(), {base, base + 1, base + 2});
+    for (int i = 0; i < sides; ++i) {
+        const auto p0 = first + 2 * std::uint32_t(i), p1 = first + 2 * std::uint32_t((i + 1) % sides);
+        mesh_.triangles.insert(mesh_.triangles.end(), {p0, p1, p1 + 1, p0, p1 + 1, p0 + 1});
+    }
+    return *this;
+}
+
+MeshBuilder& MeshBuilder::smoothBall(const QVector3D& center, float radius, int rings)
+{
+    const int around = 2 * rings;
+    const QVector3D up(0, 1, 0);
+    const auto top = vertex(center + up * radius, up);
+    const auto first = static_cast<std::uint32_t>(mesh_.vertexCount());
+    for (int i = 1; i < rings; ++i)
+        for (int j = 0; j < around; ++j) {
+            const float polar = float(M_PI) * float(i) / float(rings);
+            const float azimuth = 2 * float(M_PI) * float(j) / float(around);
+            const QVector3D n(std::sin(polar) * std::cos(azimuth), std::cos(polar), std::sin(polar) * std::sin(azimuth));
+            vertex(center + n * radius, n);
+        }
+    const auto bottom = vertex(center - up * radius, -up);
+    const auto at = [&](int ring, int j) { return first + std::uint32_t((ring - 1) * around + (j % around)); };
+    for (int j = 0; j < around; ++j) {
+        mesh_.triangles.insert(mesh_.triangles.end(), {top, at(1, j + 1), at(1, j)});
+        mesh_.triangles.insert(mesh_.triangles.end(), {bottom, at(rings - 1, j), at(rings - 1, j + 1)});
+        for (int i = 1; i < rings - 1; ++i)
+            mesh_.triangles.insert(mesh_.triangles.end(), {at(i, j), at(i, j + 1), at(i + 1, j + 1), at(i, j),
+                                                          at(i + 1, j + 1), at(i + 1, j)});
+    }
+    return *this;
 }
 
 MeshBuilder& MeshBuilder::box(const QVector3D& lo, const QVector3D& hi, const QMatrix4x4& transform)

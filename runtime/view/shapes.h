@@ -16,11 +16,17 @@ public:
     MeshBuilder& cylinder(const QVector3D& from, const QVector3D& to, float radius, float toRadius, int sides = 12);
     // A sphere of `radius` about `center`, `rings` bands from pole to pole (a joint of an actor).
     MeshBuilder& sphere(const QVector3D& center, float radius, int rings = 6);
+    // Smooth, with shared vertices (a third to a tenth of the vertices of the faceted ones, which
+    // is what a software vertex shader pays for): an open tube of `sides` from `from` (radius
+    // `radius`) to `to` (`toRadius`), and a ball of `rings` bands. An actor's capsules.
+    MeshBuilder& smoothTube(const QVector3D& from, const QVector3D& to, float radius, float toRadius, int sides = 8);
+    MeshBuilder& smoothBall(const QVector3D& center, float radius, int rings = 4);
     // A flat ring in the plane through `center` normal to `axis`.
     MeshBuilder& torus(const QVector3D& center, const QVector3D& axis, float radius, float tube, int segments = 48);
     RenderMesh build(const QColor& color) const;
 
 private:
+    std::uint32_t vertex(const QVector3D& position, const QVector3D& normal);
     void triangle(const QVector3D& a, const QVector3D& b, const QVector3D& c, const QVector3D& normal);
     RenderMesh mesh_;
 };

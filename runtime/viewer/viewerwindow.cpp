@@ -3,6 +3,7 @@
 #include <QAction>
 #include <QComboBox>
 #include <QDockWidget>
+#include <QElapsedTimer>
 #include <QFileDialog>
 #include <QStatusBar>
 #include <QHeaderView>
@@ -263,6 +264,8 @@ void ViewerWindow::stepFrame()
 {
     if (!player_)
         return;
+    QElapsedTimer timer;
+    timer.start();
     if (handOn_)
         hand_->update();
     if (player_->finished()) {
@@ -274,6 +277,8 @@ void ViewerWindow::stepFrame()
         if (player_->finished() && !player_->scenario().requests.empty())
             pause();
     }
+    simulationNs_ += timer.nsecsElapsed();
+    ++framesStepped_;
     showFrame();
 }
 
@@ -287,7 +292,10 @@ void ViewerWindow::playHeadless(std::int64_t frames)
 void ViewerWindow::showFrame()
 {
     const auto& scene = player_->scene();
+    QElapsedTimer timer;
+    timer.start();
     drawing_->update(scene);
+    drawingNs_ += timer.nsecsElapsed();
     if (followed_ >= 0 && std::size_t(followed_) < drawing_->actorCount()) {
         camera_.target = drawing_->actor(std::size_t(followed_)).head() + followOffset_;
         updateCamera();
@@ -616,6 +624,11 @@ QImage ViewerWindow::grabWithView()
 QWindow* ViewerWindow::renderWindow() const
 {
     return view_->window();
+}
+
+Qt3DCore::QEntity* ViewerWindow::rootEntity() const
+{
+    return view_->root();
 }
 
 bool ViewerWindow::eventFilter(QObject* watched, QEvent* event)

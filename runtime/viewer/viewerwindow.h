@@ -18,6 +18,9 @@ class QTimer;
 class QTreeWidget;
 class QVector3D;
 
+namespace Qt3DCore {
+class QEntity;
+}
 namespace somod::runtime {
 class ScenarioPlayer;
 }
@@ -89,6 +92,12 @@ public:
     QImage capture();
     QImage grabWithView();
     QWindow* renderWindow() const;
+    Qt3DCore::QEntity* rootEntity() const;
+    // What the frames stepped so far cost the CPU (bench_viewer): the runtime's part (the
+    // scenario's requests and Scene::step) and the drawing's update from the Scene, in ns.
+    qint64 simulationNanoseconds() const { return simulationNs_; }
+    qint64 drawingUpdateNanoseconds() const { return drawingNs_; }
+    std::int64_t framesStepped() const { return framesStepped_; }
 
 signals:
     void frameShown(qint64 frame);
@@ -130,6 +139,9 @@ private:
     InteractionPanel* interaction_ = nullptr;
     std::unique_ptr<DirectHand> hand_;
     bool handOn_ = false;
+    qint64 simulationNs_ = 0;
+    qint64 drawingNs_ = 0;
+    std::int64_t framesStepped_ = 0;
 };
 
 }  // namespace somod::viewer

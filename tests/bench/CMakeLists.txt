@@ -41,3 +41,10 @@ endif()
 
 # The summary line every benchmark prints: what is met, what did not run, the exit code.
 somod_test(benchreport_tests unit benchreport_test.cpp LIBS somod_bench_support nlohmann_json::nlohmann_json)
+
+# soview: the lab of 90 objects and 10 actors, and opening a scenario (docs/soview.md).
+if(SOMOD_BUILD_GUI)
+  add_executable(bench_viewer bench_viewer.cpp)
+  target_link_libraries(bench_viewer PRIVATE somod_bench_support somod_viewer Qt6::3DLogic somod::options)
+  target_compile_definitions(bench_viewer PRIVATE SOMOD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()

@@ -3,11 +3,9 @@
 // OpenGL the machine has (Mesa's llvmpipe under Xvfb). The peers are the budgets.
 #include <QApplication>
 #include <QElapsedTimer>
-#include <QEventLoop>
 #include <QTimer>
 #include <QWindow>
 #include <Qt3DCore/QEntity>
-#include <Qt3DLogic/QFrameAction>
 #include <Qt3DExtras/Qt3DWindow>
 #include <Qt3DRender/QRenderSettings>
 #include <algorithm>
@@ -15,6 +13,7 @@
 #include <optional>
 
 #include "benchreport.h"
+#include "framecounter.h"
 #include "document.h"
 #include "objectview.h"
 
@@ -28,19 +27,8 @@ std::optional<double> frameTime(view::ObjectView& view, double seconds)
 {
     view.frameAll();
     view.capture();  // the scene is up
-    auto* counter = new Qt3DLogic::QFrameAction;
-    int frames = 0;
-    QObject::connect(counter, &Qt3DLogic::QFrameAction::triggered, [&frames](float) { ++frames; });
-    view.rootEntity()->addComponent(counter);
-    QElapsedTimer timer;
-    timer.start();
-    QEventLoop loop;
-    QTimer::singleShot(int(seconds * 1000), &loop, &QEventLoop::quit);
-    loop.exec();
-    const double elapsed = double(timer.nsecsElapsed()) / 1e6;
-    view.rootEntity()->removeComponent(counter);
-    delete counter;
-    return frames > 0 ? std::optional(elapsed / frames) : std::nullopt;
+    const auto count = bench::countFrames(view.rootEntity(), seconds);
+    return count.frames > 0 ? std::optional(count.milliseconds / count.frames) : std::nullopt;
 }
 
 // Milliseconds from asking for a frame to having it read back, the slowest path a test takes;
