@@ -11,6 +11,7 @@
 
 #include "somod/common/version.h"
 #include "somod/runtime/scenario.h"
+#include "scenedrawing.h"
 #include "viewerwindow.h"
 
 namespace {
@@ -105,6 +106,8 @@ int main(int argc, char** argv)
         return 1;
     }
     std::cerr << joined(diagnostics).toStdString();  // warnings
+    for (const auto& warning : window.drawing().warnings())
+        std::cerr << "soview: warning: " << warning.toStdString() << '\n';
     window.resize(width + 380, height + 70);
     window.show();
     if (!headless)

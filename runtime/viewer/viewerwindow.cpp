@@ -207,6 +207,10 @@ bool ViewerWindow::open(const std::vector<std::filesystem::path>& files, std::ve
     variables_->clear();
     drawing_->rebuild(player_->scene());
     interaction_->reset(*player_);
+    // A part whose geometry cannot be shown is a placeholder box, as in somod, and says so.
+    const auto& warnings = drawing_->warnings();
+    if (!warnings.isEmpty())
+        statusBar()->showMessage(QString("%1 part(s) drawn as placeholders: %2").arg(warnings.size()).arg(warnings.join("; ")));
     view_->markChanged();
     setWindowTitle(QString("%1 - soview").arg(QString::fromStdString(files.front().filename().string())));
     rebuildFollowList();

@@ -74,10 +74,18 @@ target_link_libraries(soview_test PRIVATE somod_viewer)
 # Its headless command line: the final state byte for byte sotool play's, and bad files exit 1 with
 # their diagnostics (soview_cli.cmake).
 set(soview_run -DSOVIEW=$<TARGET_FILE:soview> -DXVFB_RUN=${SOMOD_XVFB_RUN})
-add_test(NAME gui.soview.FinalStateIsSotoolPlays
-         COMMAND ${CMAKE_COMMAND} -DMODE=same ${soview_run} -DSOTOOL=$<TARGET_FILE:sotool>
-                 -DSCENARIO=${PROJECT_SOURCE_DIR}/tests/scenarios/computer_floppy.json -DOUT=${CMAKE_BINARY_DIR}/screenshots
-                 -P ${CMAKE_CURRENT_SOURCE_DIR}/soview_cli.cmake)
+# A scenario of each kind: gestures and take/put, a runaway plan failing beside the rest, three
+# actors queueing at a door, riding a lift, sitting down.
+set(soview_scenarios computer_floppy runaway_plan three_actors_through_the_door lift_up_and_back chair_sit_and_stand)
+set(soview_cli_tests)
+foreach(scenario ${soview_scenarios})
+  add_test(NAME gui.soview.FinalStateIsSotoolPlays.${scenario}
+           COMMAND ${CMAKE_COMMAND} -DMODE=same ${soview_run} -DSOTOOL=$<TARGET_FILE:sotool>
+                   -DSCENARIO=${PROJECT_SOURCE_DIR}/tests/scenarios/${scenario}.json
+                   -DOUT=${CMAKE_BINARY_DIR}/screenshots/soview-cli-${scenario}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/soview_cli.cmake)
+  list(APPEND soview_cli_tests gui.soview.FinalStateIsSotoolPlays.${scenario})
+endforeach()
 add_test(NAME gui.soview.AMalformedScenarioExitsOne
          COMMAND ${CMAKE_COMMAND} -DMODE=bad ${soview_run}
                  -DSCENARIO=${CMAKE_CURRENT_SOURCE_DIR}/data/bad_scenario.json
@@ -88,6 +96,6 @@ add_test(NAME gui.soview.AnInvalidObjectExitsOne
                  -DSCENARIO=${PROJECT_SOURCE_DIR}/tests/invalid/01-command-unknown-part.so
                  "-DEXPECT=01-command-unknown-part.so:21:18: error: command 'open_1' names no part 'drawer2'"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/soview_cli.cmake)
-set_tests_properties(gui.soview.FinalStateIsSotoolPlays gui.soview.AMalformedScenarioExitsOne
+set_tests_properties(${soview_cli_tests} gui.soview.AMalformedScenarioExitsOne
                      gui.soview.AnInvalidObjectExitsOne PROPERTIES LABELS gui TIMEOUT 300
                      ENVIRONMENT "XDG_RUNTIME_DIR=/tmp/somod-xdg-runtime;QT_LOGGING_RULES=qt.qpa.*=false")

@@ -8,6 +8,7 @@ if(XVFB_RUN)
   set(soview ${XVFB_RUN} -a -s "-screen 0 1920x1080x24" ${SOVIEW})
 endif()
 if(MODE STREQUAL "same")
+  file(MAKE_DIRECTORY ${OUT})
   execute_process(COMMAND ${soview} ${SCENARIO} --frames 100000 --screenshot ${OUT}/soview-cli.png
                           --final-state ${OUT}/soview-cli.json
                   RESULT_VARIABLE rc ERROR_VARIABLE err)

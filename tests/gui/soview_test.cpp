@@ -7,6 +7,7 @@
 #include <QLabel>
 #include <QListWidget>
 #include <QPushButton>
+#include <QStatusBar>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QToolBar>
@@ -97,6 +98,7 @@ private slots:
     void clicksChooseObjectsPlaceActorsAndSendThemWalking();
     void theThreadsPanelShowsTheInstructionEachThreadIsAt();
     void theVirtualHandOpensAClosedDrawerAtItsClue();
+    void aMissingGeometryFileIsAPlaceholderThatSaysSo();
     void aMissingObjectFileIsADiagnostic();
     void aMalformedScenarioIsADiagnosticWithLineAndColumn();
 };
@@ -444,6 +446,26 @@ void SoviewTest::theVirtualHandOpensAClosedDrawerAtItsClue()
     window.setStandardView(view::OrbitCamera::Standard::Iso);
     window.frameObject();
     QVERIFY(saveShot(window, "soview-hand-clues-open"));
+}
+
+void SoviewTest::aMissingGeometryFileIsAPlaceholderThatSaysSo()
+{
+    // The computer without its Open Inventor files beside it.
+    QTemporaryDir dir;
+    const QString copy = dir.filePath("computer.so");
+    QVERIFY(QFile::copy(guitest::sourcePath("templates/computer/computer.so"), copy));
+    viewer::ViewerWindow window;
+    QVERIFY(openAndShow(window, {copy.toStdString()}));
+    const auto& warnings = window.drawing().warnings();
+    QCOMPARE(warnings.size(), 3);  // case, floppy, button
+    QVERIFY2(warnings.front().startsWith("computer: part 'computer':"), qPrintable(warnings.front()));
+    QVERIFY(window.statusBar()->currentMessage().contains("3 part(s) drawn as placeholders"));
+    for (const auto& item : window.drawing().object(0).items())
+        QVERIFY(item.shape->placeholder);
+    // It still plays: the actor walks to the placeholder button and ejects the floppy.
+    QVERIFY(startFromTheList(window, "eject_floppy"));
+    QVERIFY(playToTheEnd(window));
+    QCOMPARE(runtime::toString(window.player().scene().requestState(0).status), std::string_view("done"));
 }
 
 void SoviewTest::aMissingObjectFileIsADiagnostic()
