@@ -5,6 +5,7 @@
 #include <QCommandLineParser>
 #include <QMessageBox>
 #include <QSaveFile>
+#include <QStatusBar>
 #include <QTimer>
 #include <cstring>
 #include <iostream>
@@ -77,7 +78,8 @@ int main(int argc, char** argv)
         std::cerr << "soview: " << message.toStdString() << "\n(soview --help lists the arguments and options)\n";
         return usageError;
     };
-    if (parser.positionalArguments().isEmpty())
+    const bool headless = parser.isSet(frames) || parser.isSet(screenshot) || parser.isSet(finalState);
+    if (parser.positionalArguments().isEmpty() && headless)
         return fail("no file to open");
     bool ok = true;
     const qint64 frameLimit = parser.isSet(frames) ? parser.value(frames).toLongLong(&ok) : -1;
@@ -91,12 +93,17 @@ int main(int argc, char** argv)
     }
     if (width < 64 || height < 64 || width > 8192 || height > 8192)
         return fail("--size needs WIDTHxHEIGHT between 64 and 8192, not '" + parser.value(size) + "'");
-    const bool headless = parser.isSet(frames) || parser.isSet(screenshot) || parser.isSet(finalState);
 
     std::vector<std::filesystem::path> files;
     for (const auto& file : parser.positionalArguments())
         files.emplace_back(file.toStdString());
     somod::viewer::ViewerWindow window;
+    if (files.empty()) {  // an empty window: File > Open
+        window.show();
+        window.setViewSize({width, height});
+        window.statusBar()->showMessage("File > Open: a scenario, or smart objects to place in a row");
+        return QApplication::exec();
+    }
     std::vector<somod::Diagnostic> diagnostics;
     const bool opened = window.open(files, diagnostics);
     if (!opened || somod::hasErrors(diagnostics)) {
@@ -108,8 +115,8 @@ int main(int argc, char** argv)
     std::cerr << joined(diagnostics).toStdString();  // warnings
     for (const auto& warning : window.drawing().warnings())
         std::cerr << "soview: warning: " << warning.toStdString() << '\n';
-    window.resize(width + 380, height + 70);
     window.show();
+    window.setViewSize({width, height});
     if (!headless)
         return QApplication::exec();
 

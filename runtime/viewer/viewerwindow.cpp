@@ -1,6 +1,7 @@
 #include "viewerwindow.h"
 
 #include <QAction>
+#include <QApplication>
 #include <QComboBox>
 #include <QDockWidget>
 #include <QElapsedTimer>
@@ -10,6 +11,7 @@
 #include <QKeyEvent>
 #include <QLabel>
 #include <QMenuBar>
+#include <QMessageBox>
 #include <QMouseEvent>
 #include <QPainter>
 #include <QTimer>
@@ -99,6 +101,24 @@ void ViewerWindow::createToolBar()
     bar->addWidget(frameLabel_);
 
     auto* file = menuBar()->addMenu("&File");
+    auto* openFiles = file->addAction("Open...");
+    openFiles->setShortcut(QKeySequence::Open);
+    connect(openFiles, &QAction::triggered, this, [this] {
+        const QStringList chosen = QFileDialog::getOpenFileNames(
+            this, "Open a scenario or smart objects", {}, "Scenarios and smart objects (*.json *.so);;All files (*)");
+        if (chosen.isEmpty())
+            return;
+        std::vector<std::filesystem::path> files;
+        for (const auto& name : chosen)
+            files.emplace_back(name.toStdString());
+        std::vector<Diagnostic> diagnostics;
+        if (!open(files, diagnostics)) {
+            QString text;
+            for (const auto& d : diagnostics)
+                text += QString::fromStdString(d.toString()) + '\n';
+            QMessageBox::warning(this, "soview", "soview cannot open what was chosen:\n\n" + text);
+        }
+    });
     auto* save = file->addAction("Save as scenario...");
     save->setObjectName("saveScenario");
     save->setShortcut(QKeySequence::SaveAs);
@@ -230,8 +250,10 @@ void ViewerWindow::rebuildFollowList()
 
 void ViewerWindow::play()
 {
-    if (!player_)
+    if (!player_) {
+        pause();  // the button stays up
         return;
+    }
     setSpeed(speed_);
     timer_->start();
     const QSignalBlocker block(playAction_);
@@ -295,6 +317,8 @@ void ViewerWindow::playHeadless(std::int64_t frames)
 
 void ViewerWindow::showFrame()
 {
+    if (!player_)
+        return;
     const auto& scene = player_->scene();
     QElapsedTimer timer;
     timer.start();
@@ -628,6 +652,15 @@ QImage ViewerWindow::grabWithView()
 QWindow* ViewerWindow::renderWindow() const
 {
     return view_->window();
+}
+
+void ViewerWindow::setViewSize(const QSize& size)
+{
+    for (int attempt = 0; attempt < 3 && view_->window()->size() != size; ++attempt) {
+        resize(this->size() + size - view_->window()->size());
+        QApplication::processEvents();
+    }
+    updateCamera();
 }
 
 Qt3DCore::QEntity* ViewerWindow::rootEntity() const

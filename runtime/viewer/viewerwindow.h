@@ -92,6 +92,8 @@ public:
     QImage capture();
     QImage grabWithView();
     QWindow* renderWindow() const;
+    // Resizes the window so that its 3D view is `size` (once shown; the screen permitting).
+    void setViewSize(const QSize& size);
     Qt3DCore::QEntity* rootEntity() const;
     // What the frames stepped so far cost the CPU (bench_viewer): the runtime's part (the
     // scenario's requests and Scene::step) and the drawing's update from the Scene, in ns.

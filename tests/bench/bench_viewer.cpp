@@ -71,16 +71,6 @@ std::filesystem::path write(const runtime::Scenario& scenario, const QTemporaryD
     return file;
 }
 
-// The render window at exactly width x height.
-void sizeRenderWindow(viewer::ViewerWindow& window, int width, int height)
-{
-    for (int attempt = 0; attempt < 3; ++attempt) {
-        const QSize now = window.renderWindow()->size();
-        window.resize(window.size() + QSize(width - now.width(), height - now.height()));
-        QApplication::processEvents();
-    }
-}
-
 struct FrameCost {
     std::optional<double> frameMs;       // a drawn frame, with a simulation step in it
     std::optional<double> simulationMs;  // the runtime's part of a frame
@@ -145,7 +135,7 @@ int main(int argc, char** argv)
         std::fprintf(stderr, "cannot open the empty scene\n");
         return 1;
     }
-    sizeRenderWindow(window, 1280, 720);
+    window.setViewSize({1280, 720});
     const QSize size = window.renderWindow()->size();
     std::printf("render window %dx%d\n", size.width(), size.height());
     const auto emptyCost = play(window, seconds);

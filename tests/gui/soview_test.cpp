@@ -99,6 +99,7 @@ private slots:
     void theThreadsPanelShowsTheInstructionEachThreadIsAt();
     void theVirtualHandOpensAClosedDrawerAtItsClue();
     void aMissingGeometryFileIsAPlaceholderThatSaysSo();
+    void anEmptyWindowTakesEveryCommandWithoutAScene();
     void aMissingObjectFileIsADiagnostic();
     void aMalformedScenarioIsADiagnosticWithLineAndColumn();
 };
@@ -466,6 +467,28 @@ void SoviewTest::aMissingGeometryFileIsAPlaceholderThatSaysSo()
     QVERIFY(startFromTheList(window, "eject_floppy"));
     QVERIFY(playToTheEnd(window));
     QCOMPARE(runtime::toString(window.player().scene().requestState(0).status), std::string_view("done"));
+}
+
+void SoviewTest::anEmptyWindowTakesEveryCommandWithoutAScene()
+{
+    // soview started without files: every button and key does nothing, and nothing breaks.
+    viewer::ViewerWindow window;
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    for (const char* name : {"play", "step", "virtualHand"})
+        window.findChild<QAction*>(name)->trigger();
+    QVERIFY(!window.playing());
+    QVERIFY(!window.findChild<QAction*>("play")->isChecked());
+    QVERIFY(!window.directHand());
+    window.follow(0);
+    window.frameAll();
+    window.frameObject();
+    QTest::mouseClick(window.findChild<QPushButton*>("start"), Qt::LeftButton);
+    QTest::mouseClick(window.renderWindow(), Qt::LeftButton, {}, QPoint(100, 100));
+    QString error;
+    QVERIFY(!window.saveScenario(QDir::temp().filePath("never.json"), error));
+    QCOMPARE(error, QString("nothing is open"));
+    QVERIFY(!window.capture().isNull());
 }
 
 void SoviewTest::aMissingObjectFileIsADiagnostic()
