@@ -45,7 +45,7 @@ set(expected bin/sotool share/somod/hands/Grasp.json share/somod/actions/Reach.j
     ${LIBDIR}/libsomod_common.a ${LIBDIR}/libsomod_formats.a ${LIBDIR}/libsomod_runtime.a
     ${LIBDIR}/libsomod_geometry.a ${LIBDIR}/cmake/somod/somodConfig.cmake ${LIBDIR}/cmake/somod/somodConfigVersion.cmake)
 if(GUI)
-  list(APPEND expected bin/somod share/applications/somod.desktop share/mime/packages/somod.xml
+  list(APPEND expected bin/somod bin/soview share/applications/somod.desktop share/mime/packages/somod.xml
        share/icons/hicolor/scalable/apps/somod.svg share/icons/hicolor/48x48/apps/somod.png)
 endif()
 foreach(file IN LISTS expected)
