@@ -75,7 +75,10 @@ InteractionPanel::InteractionPanel(QWidget* parent) : QWidget(parent)
 
     connect(start_, &QPushButton::clicked, this, &InteractionPanel::start);
     connect(interactions_, &QListWidget::itemDoubleClicked, this, &InteractionPanel::start);
-    connect(objects_, &QComboBox::currentIndexChanged, this, [this] { shown_.clear(); });
+    connect(objects_, &QComboBox::currentIndexChanged, this, [this] {
+        shown_.clear();
+        emit objectChosen();
+    });
     connect(addActor_, &QPushButton::toggled, this, [this](bool on) {
         if (on)
             walk_->setChecked(false);

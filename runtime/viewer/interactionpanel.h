@@ -50,6 +50,7 @@ public:
 signals:
     void startRequested(std::size_t object, QString interaction, std::optional<std::size_t> actor);
     void directHandToggled(bool on);
+    void objectChosen();
     void distancesChanged();
 
 private:

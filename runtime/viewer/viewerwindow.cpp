@@ -201,6 +201,10 @@ void ViewerWindow::createPanel()
     addDockWidget(Qt::LeftDockWidgetArea, interactionDock);
     resizeDocks({dock, interactionDock}, {380, 240}, Qt::Horizontal);
     connect(interaction_, &InteractionPanel::directHandToggled, this, &ViewerWindow::setDirectHand);
+    connect(interaction_, &InteractionPanel::objectChosen, this, [this] {
+        if (player_)
+            updatePanel();
+    });
     connect(interaction_, &InteractionPanel::distancesChanged, this, [this] {
         if (hand_) {
             hand_->interaction().options() = {interaction_->visibility(), interaction_->activation()};
@@ -369,8 +373,16 @@ void ViewerWindow::updatePanel()
             auto* object = new QTreeWidgetItem(variables_, {QString::fromStdString(scene.instance(i).name())});
             for (const auto& variable : scene.instance(i).definition().model().variables)
                 new QTreeWidgetItem(object, {QString::fromStdString(variable.name)});
-            object->setExpanded(true);
         }
+        shownObject_.reset();
+    }
+    // The object chosen in the interaction window is the one opened, the others folded.
+    if (const auto chosen = interaction_->object(); chosen != shownObject_) {
+        for (int i = 0; i < variables_->topLevelItemCount(); ++i)
+            variables_->topLevelItem(i)->setExpanded(chosen && std::size_t(i) == *chosen);
+        if (chosen && int(*chosen) < variables_->topLevelItemCount())
+            variables_->scrollToItem(variables_->topLevelItem(int(*chosen)), QAbstractItemView::PositionAtTop);
+        shownObject_ = chosen;
     }
     for (std::uint32_t i = 0; i < scene.instanceCount(); ++i) {
         auto* object = variables_->topLevelItem(int(i));

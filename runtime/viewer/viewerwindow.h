@@ -139,6 +139,7 @@ private:
     QTreeWidget* variables_ = nullptr;
     QTreeWidget* threads_ = nullptr;
     InteractionPanel* interaction_ = nullptr;
+    std::optional<std::size_t> shownObject_;  // whose variables the panel has open
     std::unique_ptr<DirectHand> hand_;
     bool handOn_ = false;
     qint64 simulationNs_ = 0;

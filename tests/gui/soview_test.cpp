@@ -341,8 +341,14 @@ void SoviewTest::clicksChooseObjectsPlaceActorsAndSendThemWalking()
     // A click on an object chooses it.
     QTest::mouseClick(window.renderWindow(), Qt::LeftButton, {}, pixelOf(window, centerOf(1)));
     QTRY_COMPARE(panel.object(), std::optional<std::size_t>(1));
+    // The panel opens the chosen object's variables and folds the others.
+    auto* variables = window.findChild<QTreeWidget*>("variables");
+    QVERIFY(variables->topLevelItem(1)->isExpanded());
+    QVERIFY(!variables->topLevelItem(0)->isExpanded());
     QTest::mouseClick(window.renderWindow(), Qt::LeftButton, {}, pixelOf(window, centerOf(0)));
     QTRY_COMPARE(panel.object(), std::optional<std::size_t>(0));
+    QVERIFY(variables->topLevelItem(0)->isExpanded());
+    QVERIFY(!variables->topLevelItem(1)->isExpanded());
 
     // Add actor, then a click on the floor: a second actor stands there.
     QTest::mouseClick(window.findChild<QPushButton*>("addActor"), Qt::LeftButton);
