@@ -9,6 +9,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "somod/runtime/callstack.h"
 #include "somod/runtime/definition.h"
 #include "somod/runtime/instance.h"
 #include "somod/runtime/trace.h"
@@ -112,15 +113,11 @@ public:
     void handMoved(const SmartObjUser& user, const Affine& hand) override;
 
 private:
-    struct CallFrame {
-        std::uint32_t behavior = 0;
-        std::uint32_t pc = 0;
-        bool tail = false;  // replaced its caller (a DoBh that was the caller's last instruction)
-    };
     enum class Wait : std::uint8_t { None, User, Command, Variables, UserProperty, Pause };
     // A plan thread (thesis 5.3): a program counter and a call stack, not an OS thread.
-    // What a waiting thread checks every frame comes first, in one cache line.
-    struct Thread {
+    // What a waiting thread checks every frame comes first, in one cache line; the call
+    // stack's innermost frames follow, within the second (the scheduler asks for both).
+    struct alignas(64) Thread {
         bool finished = false;
         Wait wait = Wait::None;
         bool indexPending = false;
@@ -133,7 +130,7 @@ private:
         std::uint32_t root = 0;        // the behavior it started with
         std::uint32_t slot = none;     // the position its user was last sent to on this object
         std::uint32_t place = 0;       // in threads_
-        std::vector<CallFrame> stack;
+        CallStack stack;
         std::string_view waitText;
         double index = 0;              // a pending UseIndex
         std::string reason;
