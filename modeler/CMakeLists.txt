@@ -24,12 +24,14 @@ add_library(somod_editor STATIC
   editor/editors/planedits.cpp
   editor/editors/planmodel.cpp
   editor/featurelistmodel.cpp
+  editor/preview/previewpanel.cpp
+  editor/preview/previewsession.cpp
   editor/mainwindow.cpp
   editor/recovery.cpp
   editor/undocommands.cpp
 )
 set_target_properties(somod_editor PROPERTIES AUTOMOC ON)
-target_include_directories(somod_editor PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/editor)
+target_include_directories(somod_editor PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/editor ${CMAKE_CURRENT_SOURCE_DIR}/editor/preview)
 target_link_libraries(somod_editor PUBLIC somod::formats Qt6::Widgets PRIVATE Eigen3::Eigen somod::options)
 
 # The 3D view (modeler/view, docs/view.md): Qt3D in the main window, drawn with the drawing library

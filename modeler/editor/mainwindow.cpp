@@ -29,6 +29,7 @@
 #include "editors/featureeditor.h"
 #include "featurelistmodel.h"
 #include "objectview.h"
+#include "previewpanel.h"
 #include "recovery.h"
 #include "somod/common/names.h"
 #include "somod/common/references.h"
@@ -251,6 +252,15 @@ void MainWindow::createDocks()
     auto* views = viewMenu_->addMenu(tr("3D &View"));
     views->addActions(objectView_->viewActions());
     connect(objectView_, &view::ObjectView::picked, this, [this](FeatureKind kind, int index) { select(kind, index); });
+
+    // The preview (issue 15): test actors performing the object's interactions in the 3D view.
+    preview_ = new PreviewPanel(objectView_);
+    auto* previewDock = new QDockWidget(tr("Preview"), this);
+    previewDock->setObjectName("previewDock");
+    previewDock->setWidget(preview_);
+    addDockWidget(Qt::RightDockWidgetArea, previewDock);
+    tabifyDockWidget(undoDock, previewDock);
+    viewMenu_->addAction(previewDock->toggleViewAction());
 }
 
 // A new document gets new lists, models and editors; the old ones go with the old document.
@@ -320,6 +330,7 @@ void MainWindow::setDocument(std::unique_ptr<Document> document)
 
     diagnostics_->setDocument(doc);
     objectView_->setDocument(doc);
+    preview_->setDocument(doc);
     recovery_->watch(doc);
     connect(doc, &Document::modifiedChanged, this, [this] { updateTitle(); });
     connect(doc, &Document::fileNameChanged, this, [this] { updateTitle(); });

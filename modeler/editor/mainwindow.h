@@ -25,6 +25,7 @@ class DescriptionEditor;
 class DiagnosticsPanel;
 class FeatureEditor;
 class FeatureListModel;
+class PreviewPanel;
 class Recovery;
 
 // somod's icon, every size of resources/icons/somod-SIZE.png (compiled in as :/icons): the
@@ -64,6 +65,7 @@ public:
     DiagnosticsPanel* diagnosticsPanel() const { return diagnostics_; }
     Recovery* recovery() const { return recovery_.get(); }
     view::ObjectView* objectView() const { return objectView_; }
+    PreviewPanel* preview() const { return preview_; }
 
     QAction* addAction() const { return addFeature_; }
     QAction* duplicateAction() const { return duplicateFeature_; }
@@ -111,6 +113,7 @@ private:
     DiagnosticsPanel* diagnostics_ = nullptr;
     QUndoView* undoView_ = nullptr;
     view::ObjectView* objectView_ = nullptr;
+    PreviewPanel* preview_ = nullptr;
     std::unique_ptr<Recovery> recovery_;
 
     QAction* newAction_ = nullptr;

@@ -22,6 +22,7 @@
 #include "document.h"
 #include "qt3dmeshes.h"
 #include "viewwindow.h"
+#include "somod/runtime/scene.h"
 
 namespace somod::view {
 namespace {
@@ -475,6 +476,28 @@ void ObjectView::mouseRelease(QMouseEvent* event)
         return;
     setSelection(hit->kind, hit->index);
     emit picked(hit->kind, hit->index);
+}
+
+void ObjectView::showSimulation(const runtime::Scene* scene, std::uint64_t generation)
+{
+    if (!scene) {
+        if (simulation_)
+            simulation_->clear();
+        shownScene_ = nullptr;
+        replace();
+        return;
+    }
+    if (!simulation_)
+        simulation_ = std::make_unique<SceneDrawing>(view_->root(), *geometry_, false);
+    if (scene != shownScene_ || generation != shownGeneration_) {  // a new simulation: its actors anew
+        simulation_->rebuild(*scene);
+        shownScene_ = scene;
+        shownGeneration_ = generation;
+    }
+    simulation_->update(*scene);
+    if (document_ && scene->instanceCount() > 0)
+        scene_->placeParts(SceneDrawing::partWorldsNow(*scene, 0, partWorlds(document_->object())));
+    view_->markChanged();
 }
 
 QImage ObjectView::capture(int timeoutMs)

@@ -12,6 +12,7 @@
 #include "objectscene.h"
 #include "orbitcamera.h"
 #include "partgeometry.h"
+#include "scenedrawing.h"
 #include "viewwindow.h"
 
 class QAction;
@@ -27,6 +28,9 @@ namespace Qt3DCore {
 class QEntity;
 }
 
+namespace somod::runtime {
+class Scene;
+}
 namespace somod::editor {
 class Document;
 struct ChangeEvent;
@@ -75,6 +79,13 @@ public:
     // The parts as the selected command leaves them at `s` in [0, 1] (ini to end).
     void previewCommand(double s);
 
+    // Draws a simulation of the document's object instead of the object at rest (somod's preview,
+    // issue 15): its first instance's parts where the runtime has them, and its actors, with the
+    // drawing soview uses; null: the document as it is again. `generation` tells one simulation
+    // from the next (a new Scene may sit where the last one was).
+    void showSimulation(const runtime::Scene* scene, std::uint64_t generation = 0);
+    const SceneDrawing* simulation() const { return simulation_.get(); }
+
     // The next frame as rendered (Qt3D's render capture); null after `timeoutMs`.
     QImage capture(int timeoutMs = 5000);
     // `top` grabbed with the 3D view drawn in (a widget grab leaves the Qt3D window out).
@@ -115,6 +126,9 @@ private:
     QWidget* container_ = nullptr;
     std::unique_ptr<PartGeometry> geometry_;
     std::unique_ptr<ObjectScene> scene_;
+    std::unique_ptr<SceneDrawing> simulation_;
+    const runtime::Scene* shownScene_ = nullptr;
+    std::uint64_t shownGeneration_ = 0;
     std::unique_ptr<Manipulator> manipulator_;
     OrbitCamera camera_;
     std::optional<ItemId> selection_;

@@ -55,6 +55,10 @@ bool ScenarioPlayer::load(DiagnosticSink& sink)
     const auto folder = scenario_.file.parent_path();
     bool ok = true;
     for (const auto& object : scenario_.objects) {
+        if (object.definition) {
+            instances_.push_back(scene_->place(object.definition, object.name, object.position, object.yaw));
+            continue;
+        }
         const auto path = (object.file.is_absolute() ? object.file : folder / object.file).lexically_normal();
         auto& definition = loaded[path];
         if (!definition) {

@@ -9,8 +9,8 @@
 
 namespace somod::view {
 
-SceneDrawing::SceneDrawing(Qt3DCore::QEntity* root, PartGeometry& geometry)
-    : root_(root), geometry_(geometry),
+SceneDrawing::SceneDrawing(Qt3DCore::QEntity* root, PartGeometry& geometry, bool drawObjects)
+    : root_(root), geometry_(geometry), drawObjects_(drawObjects),
       shading_{makeShadedEffect(40, QColor(40, 40, 40), root), makeShadedEffect(40, QColor(40, 40, 40), root, true),
                new Qt3DCore::QBuffer(root)}
 {
@@ -22,7 +22,7 @@ SceneDrawing::SceneDrawing(Qt3DCore::QEntity* root, PartGeometry& geometry)
 
 SceneDrawing::~SceneDrawing() = default;
 
-void SceneDrawing::rebuild(const runtime::Scene& scene)
+void SceneDrawing::clear()
 {
     objects_.clear();
     rest_.clear();
@@ -30,7 +30,12 @@ void SceneDrawing::rebuild(const runtime::Scene& scene)
     warnings_.clear();
     hands_->showClues({});
     hands_->showHand(false);
-    for (std::size_t i = 0; i < scene.instanceCount(); ++i) {
+}
+
+void SceneDrawing::rebuild(const runtime::Scene& scene)
+{
+    clear();
+    for (std::size_t i = 0; drawObjects_ && i < scene.instanceCount(); ++i) {
         const auto& instance = scene.instance(std::uint32_t(i));
         const auto& model = instance.definition().model();
         auto drawn = std::make_unique<ObjectScene>(root_, geometry_, false);
@@ -45,18 +50,25 @@ void SceneDrawing::rebuild(const runtime::Scene& scene)
 
 void SceneDrawing::update(const runtime::Scene& scene)
 {
-    std::vector<QMatrix4x4> worlds;
-    for (std::size_t i = 0; i < objects_.size(); ++i) {
-        worlds.clear();
-        for (std::size_t p = 0; p < rest_[i].size(); ++p)
-            worlds.push_back(toQtMatrix(scene.partFrame(std::uint32_t(i), std::uint32_t(p)).matrix()) * rest_[i][p]);
-        objects_[i]->placeParts(worlds);
-    }
+    for (std::size_t i = 0; i < objects_.size(); ++i)
+        objects_[i]->placeParts(partWorldsNow(scene, i, rest_[i]));
+    if (actors_.size() > scene.userCount())
+        actors_.resize(scene.userCount());  // not this scene's users: another scene's drawing
     while (actors_.size() < scene.userCount())
         actors_.push_back(
             std::make_unique<ActorFigure>(scene.user(std::uint32_t(actors_.size())), root_, shading_));
     for (std::size_t u = 0; u < actors_.size(); ++u)
         actors_[u]->update(scene.user(std::uint32_t(u)), scene);
+}
+
+std::vector<QMatrix4x4> SceneDrawing::partWorldsNow(const runtime::Scene& scene, std::size_t instance,
+                                                   const std::vector<QMatrix4x4>& rest)
+{
+    std::vector<QMatrix4x4> worlds;
+    worlds.reserve(rest.size());
+    for (std::size_t p = 0; p < rest.size(); ++p)
+        worlds.push_back(toQtMatrix(scene.partFrame(std::uint32_t(instance), std::uint32_t(p)).matrix()) * rest[p]);
+    return worlds;
 }
 
 Bounds SceneDrawing::bounds() const

@@ -24,7 +24,8 @@ namespace somod::view {
 // update() after each step shows that step.
 class SceneDrawing {
 public:
-    SceneDrawing(Qt3DCore::QEntity* root, PartGeometry& geometry);
+    // `drawObjects` false: the actors only (somod's preview, whose view draws the object itself).
+    SceneDrawing(Qt3DCore::QEntity* root, PartGeometry& geometry, bool drawObjects = true);
     ~SceneDrawing();
     SceneDrawing(const SceneDrawing&) = delete;
     SceneDrawing& operator=(const SceneDrawing&) = delete;
@@ -33,6 +34,12 @@ public:
     void rebuild(const runtime::Scene& scene);
     // Parts and actors to where they are now; actors added since the last call are drawn too.
     void update(const runtime::Scene& scene);
+    // Nothing drawn.
+    void clear();
+    // Where an instance's parts are drawn now: the runtime's part frames times their matrices at
+    // rest (`rest`, partWorlds of its object).
+    static std::vector<QMatrix4x4> partWorldsNow(const runtime::Scene& scene, std::size_t instance,
+                                                 const std::vector<QMatrix4x4>& rest);
 
     std::size_t objectCount() const { return objects_.size(); }
     const ObjectScene& object(std::size_t instance) const { return *objects_[instance]; }
@@ -51,6 +58,7 @@ public:
 private:
     Qt3DCore::QEntity* root_;
     PartGeometry& geometry_;
+    bool drawObjects_;
     ActorShading shading_;
     std::vector<std::unique_ptr<ObjectScene>> objects_;
     std::vector<std::vector<QMatrix4x4>> rest_;  // by instance, each part's matrix at rest

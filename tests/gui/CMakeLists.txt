@@ -99,3 +99,6 @@ add_test(NAME gui.soview.AnInvalidObjectExitsOne
 set_tests_properties(${soview_cli_tests} gui.soview.AMalformedScenarioExitsOne
                      gui.soview.AnInvalidObjectExitsOne PROPERTIES LABELS gui TIMEOUT 300
                      ENVIRONMENT "XDG_RUNTIME_DIR=/tmp/somod-xdg-runtime;QT_LOGGING_RULES=qt.qpa.*=false")
+
+# somod's preview with test actors (issue 15, first part).
+somod_gui_test(preview_test preview_test.cpp)

@@ -23,6 +23,9 @@ struct Scenario {
         Vector position = Vector::Zero();
         double yaw = 0;  // degrees about +y
         SourceLocation location;
+        // When set, this definition as it is, not the file read (a modeler's preview of the
+        // object it edits, unsaved); `file` still names it.
+        std::shared_ptr<const Definition> definition;
     };
     struct Actor {
         std::string name;

@@ -1,0 +1,226 @@
+#include "previewpanel.h"
+
+#include <QComboBox>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QPushButton>
+#include <QSignalBlocker>
+#include <QSlider>
+#include <QSpinBox>
+#include <QTimer>
+#include <QVBoxLayout>
+
+#include "document.h"
+#include "objectview.h"
+
+namespace somod::editor {
+
+PreviewPanel::PreviewPanel(view::ObjectView* view, QWidget* parent) : QWidget(parent), view_(view)
+{
+    setObjectName("previewPanel");
+    auto* layout = new QVBoxLayout(this);
+    auto* form = new QFormLayout;
+    actors_ = new QSpinBox(this);
+    actors_->setObjectName("previewActors");
+    actors_->setRange(0, PreviewSession::maxActors);
+    actors_->setValue(1);
+    form->addRow(tr("Test actors"), actors_);
+    who_ = new QComboBox(this);
+    who_->setObjectName("previewWho");
+    form->addRow(tr("Performed by"), who_);
+    interactions_ = new QComboBox(this);
+    interactions_->setObjectName("previewInteractions");
+    form->addRow(tr("Interaction"), interactions_);
+    layout->addLayout(form);
+    auto* askButton = new QPushButton(tr("Ask"), this);
+    askButton->setObjectName("previewAsk");
+    layout->addWidget(askButton);
+    auto* buttons = new QHBoxLayout;
+    play_ = new QPushButton(tr("Play"), this);
+    play_->setObjectName("previewPlay");
+    play_->setCheckable(true);
+    auto* stepButton = new QPushButton(tr("Step"), this);
+    stepButton->setObjectName("previewStep");
+    auto* restartButton = new QPushButton(tr("Restart"), this);
+    restartButton->setObjectName("previewRestart");
+    buttons->addWidget(play_);
+    buttons->addWidget(stepButton);
+    buttons->addWidget(restartButton);
+    layout->addLayout(buttons);
+    frame_ = new QSlider(Qt::Horizontal, this);
+    frame_->setObjectName("previewFrame");
+    frame_->setRange(0, 0);
+    frameLabel_ = new QLabel(this);
+    layout->addWidget(frame_);
+    layout->addWidget(frameLabel_);
+    status_ = new QLabel(this);
+    status_->setObjectName("previewStatus");
+    status_->setWordWrap(true);
+    layout->addWidget(status_);
+    layout->addStretch(1);
+
+    timer_ = new QTimer(this);
+    timer_->setInterval(40);  // the scenario's 25 frames a second
+    connect(timer_, &QTimer::timeout, this, &PreviewPanel::step);
+    connect(actors_, &QSpinBox::valueChanged, this, [this](int count) {
+        pause();
+        session_.setActorCount(count);
+        refreshChoices();
+        show();
+    });
+    connect(who_, &QComboBox::activated, this, [this](int index) { aloneChosen_ = index == 0; });
+    connect(askButton, &QPushButton::clicked, this, &PreviewPanel::ask);
+    connect(play_, &QPushButton::toggled, this, [this](bool on) { on ? play() : pause(); });
+    connect(stepButton, &QPushButton::clicked, this, [this] {
+        pause();
+        step();
+    });
+    connect(restartButton, &QPushButton::clicked, this, &PreviewPanel::restart);
+    connect(frame_, &QSlider::valueChanged, this, [this](int frame) {
+        if (!seeking_)
+            seek(frame);
+    });
+}
+
+void PreviewPanel::setDocument(Document* document)
+{
+    if (document_)
+        disconnect(document_, nullptr, this, nullptr);
+    pause();
+    document_ = document;
+    session_ = PreviewSession();
+    if (document_) {
+        // After the view has put the edit in (it connected first), the preview plays it again.
+        connect(document_, &Document::changed, this, [this] { reload(); });
+        reload();
+        session_.setActorCount(actors_->value());
+    }
+    refreshChoices();
+    show();
+}
+
+void PreviewPanel::reload()
+{
+    if (!document_)
+        return;
+    std::vector<Diagnostic> errors;
+    if (!session_.setObject(document_->object(), document_->fileName().toStdString(), errors)) {
+        pause();
+        status_->setText(tr("Paused: the object is not valid (%1)")
+                             .arg(errors.empty() ? QString() : QString::fromStdString(errors.front().message)));
+        return;
+    }
+    status_->clear();
+    refreshChoices();
+    show();
+}
+
+void PreviewPanel::refreshChoices()
+{
+    const QString chosenWho = who_->currentText();
+    const QString chosen = interactions_->currentText();
+    {
+        const QSignalBlocker blockWho(who_);
+        who_->clear();
+        who_->addItem(tr("(none: the object alone)"));
+        for (int a = 0; a < session_.actorCount(); ++a)
+            who_->addItem(tr("test%1").arg(a + 1));
+        // The first test actor unless the designer chose another, or the object alone.
+        const int at = who_->findText(chosenWho);
+        who_->setCurrentIndex(at > 0 || (at == 0 && aloneChosen_) ? at : std::min(1, who_->count() - 1));
+    }
+    const QSignalBlocker block(interactions_);
+    interactions_->clear();
+    if (const auto* player = session_.player())
+        for (const auto name : player->scene().interactions(0))
+            interactions_->addItem(QString::fromUtf8(name.data(), qsizetype(name.size())));
+    const int at = interactions_->findText(chosen);
+    if (at >= 0)
+        interactions_->setCurrentIndex(at);
+}
+
+bool PreviewPanel::ask()
+{
+    if (interactions_->currentIndex() < 0)
+        return false;
+    const std::optional<std::size_t> actor =
+        who_->currentIndex() > 0 ? std::optional<std::size_t>(std::size_t(who_->currentIndex() - 1)) : std::nullopt;
+    std::string error;
+    if (!session_.ask(actor, interactions_->currentText().toStdString(), error)) {
+        status_->setText(QString::fromStdString(error));
+        return false;
+    }
+    status_->setText(tr("%1 asked for %2 at frame %3").arg(who_->currentText(), interactions_->currentText()).arg(session_.frame()));
+    return true;
+}
+
+void PreviewPanel::play()
+{
+    timer_->start();
+    const QSignalBlocker block(play_);
+    play_->setChecked(true);
+    play_->setText(tr("Pause"));
+}
+
+void PreviewPanel::pause()
+{
+    timer_->stop();
+    const QSignalBlocker block(play_);
+    play_->setChecked(false);
+    play_->setText(tr("Play"));
+}
+
+bool PreviewPanel::playing() const
+{
+    return timer_->isActive();
+}
+
+void PreviewPanel::step()
+{
+    session_.step();
+    show();
+}
+
+void PreviewPanel::seek(std::int64_t frame)
+{
+    session_.seek(frame);
+    show();
+}
+
+void PreviewPanel::restart()
+{
+    pause();
+    session_.restart();
+    refreshChoices();
+    show();
+}
+
+QString PreviewPanel::status() const
+{
+    return status_->text();
+}
+
+void PreviewPanel::show()
+{
+    const auto* player = session_.player();
+    view_->showSimulation(player ? &player->scene() : nullptr, session_.generation());
+    const QSignalBlocker block(frame_);
+    seeking_ = true;
+    frame_->setRange(0, int(session_.furthest()));
+    frame_->setValue(int(session_.frame()));
+    seeking_ = false;
+    frameLabel_->setText(tr("frame %1 of %2").arg(session_.frame()).arg(session_.furthest()));
+    // The interactions offered change with the object's state.
+    if (player) {
+        QStringList offered, listed;
+        for (const auto name : player->scene().interactions(0))
+            offered << QString::fromUtf8(name.data(), qsizetype(name.size()));
+        for (int i = 0; i < interactions_->count(); ++i)
+            listed << interactions_->itemText(i);
+        if (offered != listed)
+            refreshChoices();
+    }
+}
+
+}  // namespace somod::editor

@@ -1,0 +1,67 @@
+#pragma once
+
+#include <QPointer>
+#include <QWidget>
+
+#include "previewsession.h"
+
+class QComboBox;
+class QLabel;
+class QPushButton;
+class QSlider;
+class QSpinBox;
+class QTimer;
+
+namespace somod::view {
+class ObjectView;
+}
+
+namespace somod::editor {
+
+class Document;
+
+// The Preview dock (issue 15, first part; docs/modeler.md "Preview"): rehearse the object being
+// edited with test actors. Choose 0 to 5 actors, ask for an interaction (the list shows what the
+// object offers now) by an actor or by none, Play, Pause, Step, Restart; the frame slider goes to
+// any frame played (the preview plays again from frame 0 to go back). The 3D view shows the
+// actors performing, through the runtime and soview's drawing. An edit while previewing applies
+// at once: the object is compiled anew and played again to the same frame with the same
+// requests; an edit that makes it invalid pauses the preview and says why.
+class PreviewPanel final : public QWidget {
+    Q_OBJECT
+public:
+    explicit PreviewPanel(view::ObjectView* view, QWidget* parent = nullptr);
+
+    void setDocument(Document* document);
+    PreviewSession& session() { return session_; }
+    void play();
+    void pause();
+    bool playing() const;
+    void step();
+    void seek(std::int64_t frame);
+    void restart();
+    // Asks for the interaction chosen in the list by the actor chosen (the panel's Ask button).
+    bool ask();
+    QString status() const;
+
+private:
+    void reload();
+    void show();
+    void refreshChoices();
+
+    QPointer<Document> document_;
+    view::ObjectView* view_;
+    PreviewSession session_;
+    QTimer* timer_ = nullptr;
+    QSpinBox* actors_ = nullptr;
+    QComboBox* who_ = nullptr;
+    QComboBox* interactions_ = nullptr;
+    QPushButton* play_ = nullptr;
+    QSlider* frame_ = nullptr;
+    QLabel* frameLabel_ = nullptr;
+    QLabel* status_ = nullptr;
+    bool seeking_ = false;
+    bool aloneChosen_ = false;  // the designer chose "the object alone"
+};
+
+}  // namespace somod::editor

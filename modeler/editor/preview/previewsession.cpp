@@ -1,0 +1,133 @@
+#include "previewsession.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace somod::editor {
+namespace {
+
+constexpr double actorDistance = 2000;  // mm from the object's origin
+constexpr double pi = 3.14159265358979323846;
+
+}  // namespace
+
+bool PreviewSession::setObject(const SmartObject& object, const std::string& fileName, std::vector<Diagnostic>& errors)
+{
+    std::vector<Diagnostic> diagnostics;
+    auto compiled = runtime::Definition::compile(object, fileName, diagnostics);
+    for (auto& d : diagnostics)
+        if (d.severity == Severity::Error)
+            errors.push_back(std::move(d));
+    if (!compiled)
+        return false;
+    definition_ = std::move(compiled);
+    fileName_ = fileName;
+    // The same requests, to the same frame, with the object as it is now (a hot reload).
+    const auto at = player_ ? player_->scene().frame() : 0;
+    rebuild();
+    seek(at);
+    return true;
+}
+
+void PreviewSession::setActorCount(int count)
+{
+    count = std::clamp(count, 0, maxActors);
+    actors_.clear();
+    for (int a = 0; a < count; ++a) {
+        // Spread over the front half-circle (+z), facing the object.
+        const double angle = count == 1 ? 0 : (-0.5 + double(a) / double(count - 1)) * pi * 0.75;
+        runtime::Scenario::Actor actor;
+        actor.name = "test" + std::to_string(a + 1);
+        actor.position = runtime::Vector(actorDistance * std::sin(angle), 0, actorDistance * std::cos(angle));
+        actor.yaw = angle * 180 / pi + 180;
+        actors_.push_back(actor);
+    }
+    requests_.clear();
+    rebuild();
+}
+
+bool PreviewSession::ask(std::optional<std::size_t> actor, const std::string& interaction, std::string& error)
+{
+    if (!player_) {
+        error = "the object is not valid";
+        return false;
+    }
+    runtime::Scenario::Request request;
+    request.actor = actor;
+    request.object = 0;
+    request.interaction = interaction;
+    if (!player_->addRequest(request, error))
+        return false;
+    request.frame = player_->scene().frame();
+    requests_.push_back(request);
+    furthest_ = player_->scene().frame();
+    return true;
+}
+
+runtime::Scenario PreviewSession::scenario() const
+{
+    runtime::Scenario s;
+    s.file = std::filesystem::path(fileName_).parent_path() / "preview.json";
+    s.frames = std::max<std::int64_t>(frame(), 1);
+    runtime::Scenario::Object object;
+    object.name = fileName_.empty() ? std::string("object") : std::filesystem::path(fileName_).stem().string();
+    object.file = fileName_;
+    object.definition = definition_;
+    s.objects.push_back(object);
+    s.actors = actors_;
+    s.requests = requests_;
+    return s;
+}
+
+void PreviewSession::rebuild()
+{
+    player_.reset();
+    ++generation_;
+    furthest_ = 0;
+    if (!definition_)
+        return;
+    auto scenario = this->scenario();
+    scenario.frames = std::numeric_limits<std::int64_t>::max();
+    auto player = std::make_unique<runtime::ScenarioPlayer>(std::move(scenario), runtime::SceneOptions{});
+    player->useActors(runtime::ScenarioPlayer::Actors::Articulated);
+    DiagnosticSink sink(fileName_);
+    if (player->load(sink))
+        player_ = std::move(player);
+}
+
+void PreviewSession::step()
+{
+    if (!player_)
+        return;
+    // Once the requests have ended the scene goes on alone, as in soview.
+    if (player_->finished())
+        player_->scene().step();
+    else
+        player_->advance();
+    furthest_ = std::max(furthest_, player_->scene().frame());
+}
+
+void PreviewSession::seek(std::int64_t frame)
+{
+    if (!player_ || frame < player_->scene().frame()) {
+        const auto furthest = furthest_;
+        rebuild();
+        furthest_ = furthest;
+    }
+    while (player_ && player_->scene().frame() < frame)
+        step();
+}
+
+void PreviewSession::restart()
+{
+    requests_.clear();
+    rebuild();
+}
+
+std::int64_t PreviewSession::frame() const
+{
+    return player_ ? player_->scene().frame() : 0;
+}
+
+}  // namespace somod::editor
