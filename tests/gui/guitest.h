@@ -7,6 +7,9 @@
 #include <QTimer>
 #include <QWidget>
 #include <functional>
+#include <string>
+
+#include "somod/runtime/scenario.h"
 
 namespace somod::guitest {
 
@@ -38,6 +41,22 @@ inline void whenDialogOpens(std::function<void(QWidget*)> act, int triesLeft = 3
         }
         act(dialog);
     });
+}
+
+// The final state `sotool play` prints for a scenario file (with the articulated test actor, as
+// it plays by default), without its newline; empty when the scenario cannot be played.
+inline std::string replayedFinalState(const QString& file)
+{
+    DiagnosticSink sink(file.toStdString());
+    auto scenario = runtime::readScenario(file.toStdString(), sink);
+    if (!scenario)
+        return {};
+    runtime::ScenarioPlayer player(std::move(*scenario), {});
+    player.useActors(runtime::ScenarioPlayer::Actors::Articulated);
+    if (!player.load(sink))
+        return {};
+    player.play();
+    return player.finalState();
 }
 
 }  // namespace somod::guitest

@@ -7,6 +7,7 @@
 #include <QPushButton>
 #include <QSlider>
 #include <QSpinBox>
+#include <QTemporaryDir>
 #include <QTest>
 
 #include "document.h"
@@ -77,6 +78,7 @@ private slots:
     void rehearsesOpen1WithATestActorAndScrubs();
     void anEditWhilePreviewingPlaysAgainToTheSameFrame();
     void anInvalidEditPausesAndSaysWhy();
+    void aPreviewSavesAsAScenarioThatReplaysAndLoadsBack();
 };
 
 void PreviewTest::rehearsesOpen1WithATestActorAndScrubs()
@@ -183,6 +185,37 @@ void PreviewTest::anInvalidEditPausesAndSaysWhy()
     QVERIFY(desk.panel->session().player());
     desk.document->undoStack()->undo();
     QVERIFY(desk.panel->status().isEmpty());
+}
+
+void PreviewTest::aPreviewSavesAsAScenarioThatReplaysAndLoadsBack()
+{
+    QTemporaryDir dir;
+    const QString saved = dir.filePath("desk_preview.json");
+    std::string finalState;
+    std::int64_t frame = 0;
+    {
+        Desk desk;
+        QVERIFY(QTest::qWaitForWindowExposed(&desk.window));
+        std::string error;
+        QVERIFY(desk.panel->session().ask(0, "open_1", error));
+        for (int i = 0; i < 600 && !desk.panel->session().player()->finished(); ++i)
+            desk.panel->step();
+        QVERIFY(desk.panel->session().player()->finished());
+        finalState = desk.panel->session().player()->finalState();
+        frame = desk.panel->session().frame();
+        QString why;
+        QVERIFY2(desk.panel->saveTo(saved, why), qPrintable(why));
+    }
+    // What `sotool play` runs replays it to the same final state.
+    QCOMPARE(guitest::replayedFinalState(saved), finalState);
+    // And a new preview of the desk loads it back, at its frame.
+    Desk again;
+    QString why;
+    QVERIFY2(again.panel->loadFrom(saved, why), qPrintable(why));
+    QCOMPARE(again.panel->session().frame(), frame);
+    QCOMPARE(again.panel->session().requests().size(), std::size_t(1));
+    QCOMPARE(again.panel->findChild<QSpinBox*>("previewActors")->value(), 1);
+    QCOMPARE(again.panel->session().player()->finalState(), finalState);
 }
 
 QTEST_MAIN(PreviewTest)

@@ -316,14 +316,7 @@ void SoviewTest::theInteractionWindowRunsTheFloppyScriptAndSavesItAsAScenario()
     const QString saved = dir.filePath("by_hand.json");
     QString error;
     QVERIFY2(window.saveScenario(saved, error), qPrintable(error));
-    DiagnosticSink sink(saved.toStdString());
-    auto scenario = runtime::readScenario(saved.toStdString(), sink);
-    QVERIFY(scenario);
-    runtime::ScenarioPlayer replay(std::move(*scenario), {});
-    replay.useActors(runtime::ScenarioPlayer::Actors::Articulated);
-    QVERIFY(replay.load(sink));
-    replay.play();
-    QCOMPARE(replay.finalState(), window.player().finalState());
+    QCOMPARE(guitest::replayedFinalState(saved), window.player().finalState());
 }
 
 void SoviewTest::clicksChooseObjectsPlaceActorsAndSendThemWalking()

@@ -1,6 +1,7 @@
 #include "previewpanel.h"
 
 #include <QComboBox>
+#include <QFileDialog>
 #include <QFormLayout>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -12,6 +13,7 @@
 #include <QVBoxLayout>
 
 #include "document.h"
+#include "somod/formats/fileio.h"
 #include "objectview.h"
 
 namespace somod::editor {
@@ -58,7 +60,28 @@ PreviewPanel::PreviewPanel(view::ObjectView* view, QWidget* parent) : QWidget(pa
     status_->setObjectName("previewStatus");
     status_->setWordWrap(true);
     layout->addWidget(status_);
+    auto* files = new QHBoxLayout;
+    auto* saveButton = new QPushButton(tr("Save as scenario..."), this);
+    saveButton->setObjectName("previewSave");
+    auto* loadButton = new QPushButton(tr("Load..."), this);
+    loadButton->setObjectName("previewLoad");
+    files->addWidget(saveButton);
+    files->addWidget(loadButton);
+    layout->addLayout(files);
     layout->addStretch(1);
+    connect(saveButton, &QPushButton::clicked, this, [this] {
+        const QString path = QFileDialog::getSaveFileName(this, tr("Save the preview as a scenario"), {},
+                                                          tr("Scenarios (*.json)"));
+        QString error;
+        if (!path.isEmpty() && !saveTo(path, error))
+            status_->setText(error);
+    });
+    connect(loadButton, &QPushButton::clicked, this, [this] {
+        const QString path = QFileDialog::getOpenFileName(this, tr("Load a preview"), {}, tr("Scenarios (*.json)"));
+        QString error;
+        if (!path.isEmpty() && !loadFrom(path, error))
+            status_->setText(error);
+    });
 
     timer_ = new QTimer(this);
     timer_->setInterval(40);  // the scenario's 25 frames a second
@@ -194,6 +217,56 @@ void PreviewPanel::restart()
     session_.restart();
     refreshChoices();
     show();
+}
+
+bool PreviewPanel::saveTo(const QString& path, QString& error)
+{
+    if (!session_.player()) {
+        error = tr("nothing to save: the object is not valid");
+        return false;
+    }
+    const Document* document = document_.data();
+    if (!document || document->fileName().isEmpty()) {
+        error = tr("save the object first: the scenario names its file");
+        return false;
+    }
+    const std::filesystem::path file = path.toStdString();
+    std::string why;
+    if (!writeFileAtomically(file, runtime::writeScenario(session_.scenario(), std::filesystem::absolute(file).parent_path()),
+                             why)) {
+        error = QString::fromStdString(why);
+        return false;
+    }
+    // The scenario names the object's file: what `sotool play` plays is the object as saved.
+    status_->setText(document->isModified()
+                         ? tr("Saved %1; the object has unsaved edits, which it plays only once they are saved").arg(path)
+                         : tr("Saved %1").arg(path));
+    return true;
+}
+
+bool PreviewPanel::loadFrom(const QString& path, QString& error)
+{
+    DiagnosticSink sink(path.toStdString());
+    const auto scenario = runtime::readScenario(path.toStdString(), sink);
+    std::string why;
+    if (!scenario) {
+        error = sink.diagnostics().empty() ? tr("cannot read %1").arg(path)
+                                           : QString::fromStdString(sink.diagnostics().front().toString());
+        return false;
+    }
+    pause();
+    if (!session_.load(*scenario, why)) {
+        error = QString::fromStdString(why);
+        return false;
+    }
+    {
+        const QSignalBlocker block(actors_);
+        actors_->setValue(session_.actorCount());
+    }
+    refreshChoices();
+    show();
+    status_->setText(tr("Loaded %1: %2 request(s), frame %3").arg(path).arg(session_.requests().size()).arg(session_.frame()));
+    return true;
 }
 
 QString PreviewPanel::status() const

@@ -43,6 +43,9 @@ public:
     // Asks for the interaction chosen in the list by the actor chosen (the panel's Ask button).
     bool ask();
     QString status() const;
+    // The preview as a scenario file `sotool play` replays, and one read back; false with the reason.
+    bool saveTo(const QString& path, QString& error);
+    bool loadFrom(const QString& path, QString& error);
 
 private:
     void reload();

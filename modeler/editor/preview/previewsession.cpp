@@ -80,6 +80,24 @@ runtime::Scenario PreviewSession::scenario() const
     return s;
 }
 
+bool PreviewSession::load(const runtime::Scenario& scenario, std::string& error)
+{
+    if (scenario.objects.size() != 1) {
+        error = "a preview has one object; this scenario has " + std::to_string(scenario.objects.size());
+        return false;
+    }
+    if (scenario.actors.size() > std::size_t(maxActors)) {
+        error = "a preview has at most " + std::to_string(maxActors) + " actors; this scenario has " +
+                std::to_string(scenario.actors.size());
+        return false;
+    }
+    actors_ = scenario.actors;
+    requests_ = scenario.requests;
+    rebuild();
+    seek(scenario.frames);
+    return true;
+}
+
 void PreviewSession::rebuild()
 {
     player_.reset();

@@ -46,8 +46,11 @@ public:
     const runtime::ScenarioPlayer* player() const { return player_.get(); }
     std::uint64_t generation() const { return generation_; }
     // The scenario the preview is, for `sotool play`: the object's file, the actors, the requests,
-    // ending at the frame now.
+    // ending at the frame now. Saved (writeScenario), it replays the object as its file holds it.
     runtime::Scenario scenario() const;
+    // A saved preview back: its actors (at most 5) and its requests of the object, played to its
+    // last frame; false with the reason when it is not a preview of one object.
+    bool load(const runtime::Scenario& scenario, std::string& error);
 
 private:
     void rebuild();
