@@ -9,7 +9,6 @@
 #include <QKeyEvent>
 #include <QLabel>
 #include <QMouseEvent>
-#include <QPainter>
 #include <QSlider>
 #include <QToolBar>
 #include <QToolButton>
@@ -413,14 +412,8 @@ bool ObjectView::eventFilter(QObject* watched, QEvent* event)
     case QEvent::KeyPress: {
         // The Qt3D window is not a widget: its keys reach the window's shortcuts from here.
         const auto* key = static_cast<QKeyEvent*>(event);
-        const QKeySequence sequence(key->keyCombination());
-        QList<QAction*> candidates = viewActions();
-        candidates += window()->findChildren<QAction*>();
-        for (auto* action : candidates)
-            if (action->isEnabled() && action->shortcuts().contains(sequence)) {
-                action->trigger();
-                return true;
-            }
+        if (triggerShortcut(*key, viewActions() + window()->findChildren<QAction*>()))
+            return true;
         if (key->key() == Qt::Key_Escape && manipulator_->dragging()) {
             manipulator_->endDrag();
             handleDrag_ = false;
@@ -510,13 +503,7 @@ QImage ObjectView::grabWithView(QWidget* top)
     QImage shot = top->grab().toImage();
     if (!isVisible())
         return shot;
-    const QImage scene = capture();
-    if (!scene.isNull()) {
-        QPainter painter(&shot);
-        const QRect area(container_->mapTo(top, QPoint(0, 0)), container_->size());
-        painter.drawImage(area, scene);
-    }
-    return shot;
+    return view_->paintedInto(shot, QRect(container_->mapTo(top, QPoint(0, 0)), container_->size()));
 }
 
 }  // namespace somod::view

@@ -86,17 +86,16 @@ bool ScenarioPlayer::load(DiagnosticSink& sink)
     }
     if (!ok)
         return false;
-    std::shared_ptr<const ActorKit>& kit = kit_;
     if (actors_ == Actors::Articulated && !scenario_.actors.empty()) {
         // The body must load; a hand shape or an action file that does not is left out, with a warning.
         std::vector<Diagnostic> diagnostics;
-        kit = ActorKit::load(resources_, diagnostics);
+        kit_ = ActorKit::load(resources_, diagnostics);
         for (auto& diagnostic : diagnostics) {
-            if (kit)
+            if (kit_)
                 diagnostic.severity = Severity::Warning;
             sink.add(std::move(diagnostic));
         }
-        if (!kit) {
+        if (!kit_) {
             sink.error({}, "the articulated actor cannot be loaded from " + resources_.string());
             return false;
         }
@@ -105,10 +104,10 @@ bool ScenarioPlayer::load(DiagnosticSink& sink)
             if (!definition)
                 continue;
             for (const auto& g : definition->model().gestures) {
-                if (g.algorithm != "Keyframe" || kit->keyframe(g.handShape))
+                if (g.algorithm != "Keyframe" || kit_->keyframe(g.handShape))
                     continue;
                 std::string known;
-                for (const auto& [name, motion] : kit->keyframes)
+                for (const auto& [name, motion] : kit_->keyframes)
                     known += (known.empty() ? "" : ", ") + name;
                 sink.add({Severity::Error, path.string(), g.handShapeLocation,
                           "gesture '" + g.name + "' plays the keyframe clip '" + g.handShape + "', which " +
@@ -237,6 +236,14 @@ void ScenarioPlayer::play(std::optional<std::int64_t> frames)
 {
     const auto limit = frames.value_or(scenario_.frames);
     while (scene_->frame() < limit && !finished_)
+        advance();
+}
+
+void ScenarioPlayer::playOn()
+{
+    if (finished_)
+        scene_->step();
+    else
         advance();
 }
 

@@ -75,8 +75,7 @@ Bounds SceneDrawing::bounds() const
 {
     Bounds b;
     for (const auto& object : objects_)
-        for (const auto& item : object->items())
-            b.add(object->bounds(item));
+        b.add(object->bounds());
     for (const auto& actor : actors_)
         b.add(actor->bounds());
     return b;

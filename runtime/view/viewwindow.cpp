@@ -1,6 +1,9 @@
 #include "viewwindow.h"
 
+#include <QAction>
 #include <QEventLoop>
+#include <QKeyEvent>
+#include <QPainter>
 #include <QSurfaceFormat>
 #include <QTimer>
 #include <Qt3DCore/QEntity>
@@ -118,6 +121,27 @@ QImage ViewWindow::capture(int timeoutMs)
     QImage image = reply->isComplete() ? reply->image() : QImage();
     delete reply;
     return image;
+}
+
+QImage ViewWindow::paintedInto(QImage shot, const QRect& area)
+{
+    const QImage scene = capture();
+    if (!scene.isNull()) {
+        QPainter painter(&shot);
+        painter.drawImage(area, scene);
+    }
+    return shot;
+}
+
+bool triggerShortcut(const QKeyEvent& key, const QList<QAction*>& actions)
+{
+    const QKeySequence sequence(key.keyCombination());
+    for (auto* action : actions)
+        if (action->isEnabled() && action->shortcuts().contains(sequence)) {
+            action->trigger();
+            return true;
+        }
+    return false;
 }
 
 }  // namespace somod::view

@@ -1,7 +1,11 @@
 #pragma once
 
 #include <QImage>
+#include <QList>
+#include <QRect>
 
+class QAction;
+class QKeyEvent;
 class QWindow;
 namespace Qt3DCore {
 class QEntity;
@@ -48,6 +52,9 @@ public:
     // or the camera changed (markChanged) waits one more frame, so that it shows the change.
     QImage capture(int timeoutMs = 5000);
     void markChanged() { stale_ = true; }
+    // `shot` (a widget grab, which leaves the Qt3D window out) with the next frame painted in
+    // at `area`, where the window sits in it.
+    QImage paintedInto(QImage shot, const QRect& area);
 
 private:
     void createFrameGraph();
@@ -61,5 +68,9 @@ private:
     Qt3DRender::QRenderCapture* capture_ = nullptr;
     bool stale_ = true;
 };
+
+// The Qt3D window is not a widget: its key presses reach the shortcuts of `actions` through
+// this, from the event filter of whoever embeds it. True when one was triggered.
+bool triggerShortcut(const QKeyEvent& key, const QList<QAction*>& actions);
 
 }  // namespace somod::view

@@ -13,7 +13,6 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMouseEvent>
-#include <QPainter>
 #include <QTimer>
 #include <QToolBar>
 #include <QTreeWidget>
@@ -298,15 +297,12 @@ void ViewerWindow::stepFrame()
     timer.start();
     if (handOn_)
         hand_->update();
-    if (player_->finished()) {
-        player_->scene().step();
-    } else {
-        player_->advance();
-        // Where `sotool play` would stop: the requests have all ended (a scenario with none,
-        // objects alone, plays on).
-        if (player_->finished() && !player_->scenario().requests.empty())
-            pause();
-    }
+    const bool wasFinished = player_->finished();
+    player_->playOn();
+    // Where `sotool play` would stop: the requests have all ended (a scenario with none,
+    // objects alone, plays on).
+    if (!wasFinished && player_->finished() && !player_->scenario().requests.empty())
+        pause();
     simulationNs_ += timer.nsecsElapsed();
     ++framesStepped_;
     showFrame();
@@ -630,9 +626,7 @@ void ViewerWindow::frameObject()
     const auto object = interaction_->object();
     if (!object || *object >= drawing_->objectCount())
         return;
-    view::Bounds bounds;
-    for (const auto& item : drawing_->object(*object).items())
-        bounds.add(drawing_->object(*object).bounds(item));
+    const auto bounds = drawing_->object(*object).bounds();
     if (bounds.empty)
         return;
     followed_ = -1;
@@ -652,13 +646,7 @@ QImage ViewerWindow::capture()
 
 QImage ViewerWindow::grabWithView()
 {
-    QImage shot = grab().toImage();
-    const QImage scene = capture();
-    if (!scene.isNull()) {
-        QPainter painter(&shot);
-        painter.drawImage(QRect(container_->mapTo(this, QPoint(0, 0)), container_->size()), scene);
-    }
-    return shot;
+    return view_->paintedInto(grab().toImage(), QRect(container_->mapTo(this, QPoint(0, 0)), container_->size()));
 }
 
 QWindow* ViewerWindow::renderWindow() const
@@ -708,13 +696,8 @@ bool ViewerWindow::eventFilter(QObject* watched, QEvent* event)
         return true;
     case QEvent::Resize: updateCamera(); break;
     case QEvent::KeyPress: {
-        // The Qt3D window is not a widget: its keys reach the window's shortcuts from here.
-        const QKeySequence sequence(static_cast<QKeyEvent*>(event)->keyCombination());
-        for (auto* action : findChildren<QAction*>())
-            if (action->isEnabled() && action->shortcuts().contains(sequence)) {
-                action->trigger();
-                return true;
-            }
+        if (view::triggerShortcut(*static_cast<QKeyEvent*>(event), findChildren<QAction*>()))
+            return true;
         break;
     }
     default: break;

@@ -118,11 +118,7 @@ void PreviewSession::step()
 {
     if (!player_)
         return;
-    // Once the requests have ended the scene goes on alone, as in soview.
-    if (player_->finished())
-        player_->scene().step();
-    else
-        player_->advance();
+    player_->playOn();
     furthest_ = std::max(furthest_, player_->scene().frame());
 }
 

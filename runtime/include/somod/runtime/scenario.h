@@ -83,6 +83,10 @@ public:
     // object control left. play() is advance() until finished or at the frame limit.
     void advance();
     bool finished() const { return finished_; }
+    // One frame more, also once finished: the scenario's (advance), then the scene alone, object
+    // control running on (what a viewer or a preview plays; a request added by addRequest makes
+    // it the scenario's again).
+    void playOn();
 
     // What a viewer adds while it plays (issue 14): an actor standing at its place now, and a
     // request made at the frame now (it starts at the next one, as a scenario's request whose
