@@ -67,6 +67,10 @@ void Scene::trace(const Thread& thread, const CompiledInstruction& instruction)
     record.behavior = definition.behaviors()[thread.stack.back().behavior].name;
     record.instruction = spec.name;
     record.line = instruction.line;
+    record.request = thread.request;
+    record.instance = thread.instance;
+    record.behaviorIndex = thread.stack.back().behavior;
+    record.instructionIndex = thread.stack.back().pc;
     for (std::uint8_t i = 0; i < instruction.argc; ++i)
         record.args.push_back(definition.operand(instruction.args[i]).text);
     options_.trace->write(record);
@@ -85,6 +89,12 @@ void Scene::event(const Thread& thread, std::string_view name, std::string_view 
     record.behavior = instance.definition().behaviors()[thread.stack.empty() ? thread.root : thread.stack.back().behavior].name;
     record.event = name;
     record.command = command;
+    record.request = thread.request;
+    record.instance = thread.instance;
+    if (!thread.stack.empty()) {
+        record.behaviorIndex = thread.stack.back().behavior;
+        record.instructionIndex = thread.stack.back().pc;
+    }
     if (name == "request_start")
         record.interaction = record.behavior;
     options_.trace->write(record);

@@ -88,12 +88,14 @@ bool ScenarioPlayer::load(DiagnosticSink& sink)
         return false;
     if (actors_ == Actors::Articulated && !scenario_.actors.empty()) {
         // The body must load; a hand shape or an action file that does not is left out, with a warning.
-        std::vector<Diagnostic> diagnostics;
-        kit_ = ActorKit::load(resources_, diagnostics);
-        for (auto& diagnostic : diagnostics) {
-            if (kit_)
-                diagnostic.severity = Severity::Warning;
-            sink.add(std::move(diagnostic));
+        if (!kit_) {
+            std::vector<Diagnostic> diagnostics;
+            kit_ = ActorKit::load(resources_, diagnostics);
+            for (auto& diagnostic : diagnostics) {
+                if (kit_)
+                    diagnostic.severity = Severity::Warning;
+                sink.add(std::move(diagnostic));
+            }
         }
         if (!kit_) {
             sink.error({}, "the articulated actor cannot be loaded from " + resources_.string());

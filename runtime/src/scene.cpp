@@ -127,6 +127,9 @@ std::vector<Scene::ThreadState> Scene::threadStates() const
         ThreadState state;
         state.request = thread.request;
         state.instance = thread.instance;
+        state.user = thread.user;
+        state.slot = thread.slot;
+        state.root = thread.root;
         state.behavior = thread.stack.back().behavior;
         state.instruction = thread.stack.back().pc;
         switch (thread.wait) {
@@ -419,6 +422,8 @@ void Scene::endThread(Thread& thread)
         record.actor = thread.user != none ? &users_[thread.user]->name() : nullptr;
         record.behavior = instance.definition().behaviors()[thread.root].name;
         record.event = "request_end";
+        record.request = thread.request;
+        record.instance = thread.instance;
         record.status = toString(thread.outcome);
         record.reason = thread.reason;
         options_.trace->write(record);
@@ -528,6 +533,12 @@ void Scene::traceGesture(const SmartObjUser& user, const GestureTask& task, std:
     if (thread)
         record.behavior = instances_[task.instance].definition().behaviors()[thread->stack.back().behavior].name;
     record.event = event;
+    record.instance = task.instance;
+    if (thread) {
+        record.request = thread->request;
+        record.behaviorIndex = thread->stack.back().behavior;
+        record.instructionIndex = thread->stack.back().pc;
+    }
     record.gesture = g.name;
     record.hand = task.hand == Hand::Left ? leftHandName : rightHandName;
     if (event != "reach_end")

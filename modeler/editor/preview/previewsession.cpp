@@ -23,10 +23,9 @@ bool PreviewSession::setObject(const SmartObject& object, const std::string& fil
         return false;
     definition_ = std::move(compiled);
     fileName_ = fileName;
-    // The same requests, to the same frame, with the object as it is now (a hot reload).
-    const auto at = player_ ? player_->scene().frame() : 0;
-    rebuild();
-    seek(at);
+    // The same requests, to the same frame, with the object as it is now (a hot reload); the
+    // timeline recorded again as far as it went.
+    replay(frame(), furthest());
     return true;
 }
 
@@ -44,7 +43,7 @@ void PreviewSession::setActorCount(int count)
         actors_.push_back(actor);
     }
     requests_.clear();
-    rebuild();
+    replay(0, 0);
 }
 
 bool PreviewSession::ask(std::optional<std::size_t> actor, const std::string& interaction, std::string& error)
@@ -59,9 +58,11 @@ bool PreviewSession::ask(std::optional<std::size_t> actor, const std::string& in
     request.interaction = interaction;
     if (!player_->addRequest(request, error))
         return false;
-    request.frame = player_->scene().frame();
+    // What was recorded after this frame did not have the request: recorded again to here.
+    const auto now = frame();
+    request.frame = now;
     requests_.push_back(request);
-    furthest_ = player_->scene().frame();
+    replay(now, now);
     return true;
 }
 
@@ -93,25 +94,51 @@ bool PreviewSession::load(const runtime::Scenario& scenario, std::string& error)
     }
     actors_ = scenario.actors;
     requests_ = scenario.requests;
-    rebuild();
-    seek(scenario.frames);
+    replay(scenario.frames, scenario.frames);
     return true;
 }
 
-void PreviewSession::rebuild()
+std::unique_ptr<runtime::ScenarioPlayer> PreviewSession::makePlayer()
+{
+    if (!definition_)
+        return nullptr;
+    auto scenario = this->scenario();
+    scenario.frames = std::numeric_limits<std::int64_t>::max();
+    runtime::SceneOptions options;
+    options.trace = record_.get();
+    auto player = std::make_unique<runtime::ScenarioPlayer>(std::move(scenario), options);
+    player->useActors(runtime::ScenarioPlayer::Actors::Articulated);
+    player->shareKit(kit_);
+    DiagnosticSink sink(fileName_);
+    if (!player->load(sink))
+        return nullptr;
+    kit_ = player->kit();
+    return player;
+}
+
+void PreviewSession::replay(std::int64_t shown, std::int64_t recordTo)
 {
     player_.reset();
     ++generation_;
-    furthest_ = 0;
-    if (!definition_)
+    *record_ = PreviewRecord();
+    player_ = makePlayer();
+    if (!player_)
         return;
-    auto scenario = this->scenario();
-    scenario.frames = std::numeric_limits<std::int64_t>::max();
-    auto player = std::make_unique<runtime::ScenarioPlayer>(std::move(scenario), runtime::SceneOptions{});
-    player->useActors(runtime::ScenarioPlayer::Actors::Articulated);
-    DiagnosticSink sink(fileName_);
-    if (player->load(sink))
-        player_ = std::move(player);
+    std::vector<std::string> names;
+    for (const auto& actor : actors_)
+        names.push_back(actor.name);
+    record_->begin(player_->scene(), 0, std::move(names), runtime::SceneOptions{}.reachToleranceMm);
+    stepTo(recordTo);
+    if (shown < recordTo) {  // recorded further than shown: shown by a player of its own
+        player_ = makePlayer();
+        stepTo(shown);
+    }
+}
+
+void PreviewSession::stepTo(std::int64_t frame)
+{
+    while (player_ && player_->scene().frame() < frame)
+        step();
 }
 
 void PreviewSession::step()
@@ -119,29 +146,56 @@ void PreviewSession::step()
     if (!player_)
         return;
     player_->playOn();
-    furthest_ = std::max(furthest_, player_->scene().frame());
+    record_->sample(player_->scene());
+}
+
+int PreviewSession::stepToInstruction(int maxFrames)
+{
+    int frames = 0;
+    while (player_ && frames < maxFrames) {
+        step();
+        ++frames;
+        if (!record_->lastExecuted().empty())
+            break;
+    }
+    return frames;
 }
 
 void PreviewSession::seek(std::int64_t frame)
 {
     if (!player_ || frame < player_->scene().frame()) {
-        const auto furthest = furthest_;
-        rebuild();
-        furthest_ = furthest;
+        // Played again from frame 0 (the record holds these frames already).
+        ++generation_;
+        player_ = makePlayer();
     }
-    while (player_ && player_->scene().frame() < frame)
-        step();
+    stepTo(frame);
 }
 
 void PreviewSession::restart()
 {
     requests_.clear();
-    rebuild();
+    replay(0, 0);
 }
 
 std::int64_t PreviewSession::frame() const
 {
     return player_ ? player_->scene().frame() : 0;
+}
+
+void PreviewSession::setBreakpoint(Breakpoint at, bool on)
+{
+    if (on)
+        breakpoints_.insert(at);
+    else
+        breakpoints_.erase(at);
+}
+
+std::optional<PreviewSession::Breakpoint> PreviewSession::atBreakpoint() const
+{
+    for (const auto& executed : record_->lastExecuted())
+        if (const Breakpoint at{executed.behavior, executed.instruction}; breakpoints_.contains(at))
+            return at;
+    return std::nullopt;
 }
 
 }  // namespace somod::editor

@@ -3,11 +3,13 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
 #include "somod/common/diagnostic.h"
 #include "somod/common/smartobject.h"
+#include "previewrecord.h"
 #include "somod/runtime/scenario.h"
 
 namespace somod::editor {
@@ -16,7 +18,8 @@ namespace somod::editor {
 // origin with 0 to 5 test actors around it, the requests asked for so far with their frames, and
 // a frame. It is a scenario played by the runtime's ScenarioPlayer, and deterministic, so a frame
 // is reached by playing the scenario again from frame 0: a seek back, and a hot reload after an
-// edit (the object compiled anew, the same requests, the same frame), are that.
+// edit (the object compiled anew, the same requests, the same frame), are that. What it played is
+// recorded for the timeline (record()); a hot reload records it again to the furthest frame.
 class PreviewSession {
 public:
     static constexpr int maxActors = 5;
@@ -35,11 +38,27 @@ public:
 
     // One frame on; to frame `frame` (played again from 0 when it is behind); frame 0 with no requests.
     void step();
+    // Frames on until a thread executes an instruction, at most `maxFrames`; the frames played.
+    int stepToInstruction(int maxFrames = 25 * 60);
     void seek(std::int64_t frame);
     void restart();
     std::int64_t frame() const;
-    // The furthest frame played since the requests last changed (what a timeline spans).
-    std::int64_t furthest() const { return furthest_; }
+    // The furthest frame played since the requests last changed (what a timeline spans), and
+    // what the preview did up to it.
+    std::int64_t furthest() const { return record_->end(); }
+    const PreviewRecord& record() const { return *record_; }
+
+    // Breakpoints: (behavior, instruction) of the object's plans. atBreakpoint() says whether the
+    // last frame played executed one, and which (the first).
+    struct Breakpoint {
+        std::uint32_t behavior = 0;
+        std::uint32_t instruction = 0;
+        auto operator<=>(const Breakpoint&) const = default;
+    };
+    void setBreakpoint(Breakpoint at, bool on);
+    bool hasBreakpoint(Breakpoint at) const { return breakpoints_.contains(at); }
+    const std::set<Breakpoint>& breakpoints() const { return breakpoints_; }
+    std::optional<Breakpoint> atBreakpoint() const;
 
     // The simulation now (null without a valid object), and a number that changes whenever it is
     // a new one (played again from frame 0).
@@ -53,14 +72,21 @@ public:
     bool load(const runtime::Scenario& scenario, std::string& error);
 
 private:
-    void rebuild();
+    // A new simulation: recorded anew from frame 0 to `recordTo`, shown at `shown` (<= recordTo).
+    void replay(std::int64_t shown, std::int64_t recordTo);
+    // A player of the scenario at frame 0 (null when it cannot load), recording into record_.
+    std::unique_ptr<runtime::ScenarioPlayer> makePlayer();
+    void stepTo(std::int64_t frame);
 
     std::shared_ptr<const runtime::Definition> definition_;
     std::string fileName_;
     std::vector<runtime::Scenario::Actor> actors_;
     std::vector<runtime::Scenario::Request> requests_;
     std::unique_ptr<runtime::ScenarioPlayer> player_;
-    std::int64_t furthest_ = 0;
+    // On the heap: the players' scenes write to it, and the session may move.
+    std::unique_ptr<PreviewRecord> record_ = std::make_unique<PreviewRecord>();
+    std::shared_ptr<const runtime::ActorKit> kit_;  // loaded once, shared by every player
+    std::set<Breakpoint> breakpoints_;
     std::uint64_t generation_ = 0;
 };
 

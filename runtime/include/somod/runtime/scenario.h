@@ -73,6 +73,10 @@ public:
     // actors/; by default somod::resourceFolder()). Call before load().
     enum class Actors { Kinematic, Articulated };
     void useActors(Actors kind, std::filesystem::path resources = {});
+    // The articulated actors' resources already loaded (by an earlier player of the same
+    // actors: a preview plays its scenario again and again); load() then does not read them.
+    void shareKit(std::shared_ptr<const ActorKit> kit) { kit_ = std::move(kit); }
+    const std::shared_ptr<const ActorKit>& kit() const { return kit_; }
 
     // False, with diagnostics, when an object cannot be loaded or a request names an
     // interaction its object does not offer.

@@ -102,10 +102,14 @@ public:
     // Where each running plan thread is, in creation order (a viewer's panel, the preview's
     // monitor): the request it serves (none for object control), its instance, the behavior and
     // the instruction (an index into the model's plan) its innermost call is at, and what it
-    // waits for there ("" when it is to run on).
+    // waits for there ("" when it is to run on); its user (none for object control or the object
+    // alone), the position slot it last sent its user to (none), and the behavior it began with.
     struct ThreadState {
         std::uint32_t request = none;
         std::uint32_t instance = 0;
+        std::uint32_t user = none;
+        std::uint32_t slot = none;
+        std::uint32_t root = 0;
         std::uint32_t behavior = 0;
         std::uint32_t instruction = 0;
         std::string_view waitingFor;

@@ -28,6 +28,12 @@ struct TraceRecord {
     double errorMm = 0;
     double errorDeg = 0;
     std::string_view interaction;
+    // Not written to the trace file: where the record comes from, by index, for a program that
+    // links the runtime (the preview's timeline and breakpoints). `none` (~0u) when it does not apply.
+    std::uint32_t request = ~0u;      // the scene request the thread serves
+    std::uint32_t instance = ~0u;
+    std::uint32_t behaviorIndex = ~0u;  // the behavior and instruction (plan index) it runs
+    std::uint32_t instructionIndex = ~0u;
 };
 
 class TraceSink {

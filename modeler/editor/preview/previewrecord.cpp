@@ -1,0 +1,203 @@
+#include "previewrecord.h"
+
+#include <algorithm>
+#include <cstdio>
+
+namespace somod::editor {
+namespace {
+
+// Extends the last span of `spans` to frame f + 1 when it holds `same` and ends at f, or starts
+// a new one [f, f + 1).
+template <typename S, typename Same>
+void extend(std::vector<S>& spans, std::int64_t f, S value, Same same)
+{
+    if (!spans.empty() && spans.back().to == f && same(spans.back(), value)) {
+        spans.back().to = f + 1;
+        return;
+    }
+    value.from = f;
+    value.to = f + 1;
+    spans.push_back(std::move(value));
+}
+
+std::string describeReach(const runtime::TraceRecord& record, double tolerance)
+{
+    char number[32];
+    std::snprintf(number, sizeof number, "%.1f", record.errorMm);
+    std::string text = "gesture '" + std::string(record.gesture) + "' (" + std::string(record.hand) + " hand) ";
+    text += record.errorMm > tolerance ? "out of reach by " + std::string(number) + " mm"
+                                       : "reached within " + std::string(number) + " mm";
+    return text;
+}
+
+}  // namespace
+
+void PreviewRecord::begin(const runtime::Scene& scene, std::uint32_t instance, std::vector<std::string> actorNames,
+                          double reachToleranceMm)
+{
+    *this = PreviewRecord();
+    instance_ = instance;
+    actorNames_ = std::move(actorNames);
+    tolerance_ = reachToleranceMm;
+    if (instance >= scene.instanceCount())
+        return;
+    const auto& object = scene.instance(instance);
+    const auto& model = object.definition().model();
+    for (std::size_t s = 0; s < model.positions.size(); ++s)
+        slots_.push_back({std::uint32_t(s), model.positions[s].name, {}});
+    for (std::size_t v = 0; v < model.variables.size() && v < object.variables.size(); ++v) {
+        const double value = object.variables[v];
+        variables_.push_back({model.variables[v].name, {{0, value}}, value, value});
+    }
+}
+
+void PreviewRecord::write(const runtime::TraceRecord& record)
+{
+    if (record.instance != instance_)
+        return;
+    if (!record.instruction.empty()) {
+        executedNow_.push_back({record.request, record.behaviorIndex, record.instructionIndex});
+        if (record.instruction == "DoCmd" && !record.args.empty()) {
+            CommandSpan command;
+            command.from = record.frame;
+            command.to = record.frame + 1;
+            command.command = std::string(record.args.front());
+            command.request = record.request;
+            command.thread = record.thread;
+            command.running = true;
+            startedNow_.push_back(std::move(command));
+        }
+        return;
+    }
+    if (record.event == "command_end") {
+        endedNow_.push_back({std::string(record.command), record.thread});
+    } else if (record.event == "reach_end") {
+        Event event;
+        event.kind = Event::Kind::Reach;
+        event.frame = record.frame;
+        event.request = record.request;
+        event.behavior = record.behaviorIndex;
+        event.instruction = record.instructionIndex;
+        event.errorMm = record.errorMm;
+        event.error = record.errorMm > tolerance_;
+        event.message = describeReach(record, tolerance_);
+        eventsNow_.push_back(std::move(event));
+    } else if (record.event == "request_end" && record.status != "done") {
+        Event event;
+        event.kind = record.status == "unavailable" ? Event::Kind::Unavailable
+                     : record.status == "stopped"   ? Event::Kind::Stopped
+                                                    : Event::Kind::Failed;
+        event.frame = record.frame;
+        event.request = record.request;
+        event.error = event.kind != Event::Kind::Stopped;
+        event.message = std::string(record.behavior) + " " + std::string(record.status) +
+                        (record.reason.empty() ? std::string() : ": " + std::string(record.reason));
+        // The instruction its thread was at, from the request's row.
+        for (const auto& row : requests_)
+            if (row.request == record.request && !row.spans.empty()) {
+                event.behavior = row.spans.back().behavior;
+                event.instruction = row.spans.back().instruction;
+            }
+        eventsNow_.push_back(std::move(event));
+    } else if (record.event == "python_skipped") {
+        Event event;
+        event.frame = record.frame;
+        event.request = record.request;
+        event.behavior = record.behaviorIndex;
+        event.instruction = record.instructionIndex;
+        event.message = "PythonFunc skipped in " + std::string(record.behavior) + " (the file is not trusted)";
+        eventsNow_.push_back(std::move(event));
+    }
+}
+
+void PreviewRecord::sample(const runtime::Scene& scene)
+{
+    const std::int64_t f = scene.frame() - 1;  // the frame just played
+    lastExecuted_ = std::move(executedNow_);
+    executedNow_.clear();
+    const auto startedNow = std::move(startedNow_);
+    const auto endedNow = std::move(endedNow_);
+    auto eventsNow = std::move(eventsNow_);
+    startedNow_.clear();
+    endedNow_.clear();
+    eventsNow_.clear();
+    if (f != end_ || instance_ >= scene.instanceCount())
+        return;  // held already (or out of order: never recorded twice)
+    end_ = f + 1;
+
+    // Commands: those started, then those ended this frame (a command may do both).
+    for (auto& command : startedNow)
+        commands_.push_back(command);
+    for (const auto& ended : endedNow) {
+        for (auto it = commands_.rbegin(); it != commands_.rend(); ++it)
+            if (it->running && it->thread == ended.thread) {
+                it->running = false;
+                it->to = f + 1;
+                it->command = ended.command;  // the name resolved (under UseIndex)
+                break;
+            }
+    }
+    for (auto& command : commands_)
+        if (command.running)
+            command.to = end_;
+
+    // Requests: a row from the frame the scene knows of one; its thread's instruction.
+    const auto& object = scene.instance(instance_);
+    const auto& model = object.definition().model();
+    while (requests_.size() < scene.requestCount()) {
+        const auto r = std::uint32_t(requests_.size());
+        const auto& state = scene.requestState(r);
+        RequestRow row;
+        row.request = r;
+        const std::string who = state.user && *state.user < actorNames_.size() ? actorNames_[*state.user]
+                                                                              : std::string("object");
+        const std::string what = state.behavior < model.behaviors.size() ? model.behaviors[state.behavior].name
+                                 : state.walkTo                          ? std::string("walk")
+                                                                         : std::string("?");
+        row.label = who + ": " + what;
+        requests_.push_back(std::move(row));
+    }
+    std::vector<HolderSpan> holders(slots_.size());
+    for (const auto& thread : scene.threadStates()) {
+        if (thread.instance != instance_)
+            continue;
+        if (thread.slot < holders.size() && holders[thread.slot].user == none)
+            holders[thread.slot].user = thread.user;
+        if (thread.request >= requests_.size())
+            continue;
+        InstructionSpan span;
+        span.behavior = thread.behavior;
+        span.instruction = thread.instruction;
+        if (thread.behavior < model.behaviors.size() && thread.instruction < model.behaviors[thread.behavior].plan.size())
+            span.name = model.behaviors[thread.behavior].plan[thread.instruction].name;
+        extend(requests_[thread.request].spans, f, std::move(span), [](const InstructionSpan& a, const InstructionSpan& b) {
+            return a.behavior == b.behavior && a.instruction == b.instruction;
+        });
+    }
+    for (auto& row : requests_) {
+        const auto& state = scene.requestState(row.request);
+        row.status = state.status;
+        row.reason = state.reason;
+    }
+    for (std::size_t s = 0; s < slots_.size(); ++s)
+        if (holders[s].user != none)
+            extend(slots_[s].holders, f, holders[s], [](const HolderSpan& a, const HolderSpan& b) { return a.user == b.user; });
+
+    for (std::size_t v = 0; v < variables_.size(); ++v) {
+        auto& row = variables_[v];
+        const double value = object.variables[v];
+        if (value == row.steps.back().value)
+            continue;
+        if (row.steps.back().frame == f)
+            row.steps.back().value = value;
+        else
+            row.steps.push_back({f, value});
+        row.low = std::min(row.low, value);
+        row.high = std::max(row.high, value);
+    }
+
+    for (auto& event : eventsNow)
+        events_.push_back(std::move(event));
+}
+
+}  // namespace somod::editor
