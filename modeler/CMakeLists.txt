@@ -24,6 +24,7 @@ add_library(somod_editor STATIC
   editor/editors/planedits.cpp
   editor/editors/planmodel.cpp
   editor/featurelistmodel.cpp
+  editor/planmonitor.cpp
   editor/preview/previewpanel.cpp
   editor/preview/previewrecord.cpp
   editor/preview/previewsession.cpp

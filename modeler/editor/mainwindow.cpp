@@ -26,6 +26,7 @@
 #include "descriptioneditor.h"
 #include "diagnosticspanel.h"
 #include "edits.h"
+#include "editors/behavioreditor.h"
 #include "editors/featureeditor.h"
 #include "featurelistmodel.h"
 #include "objectview.h"
@@ -261,6 +262,10 @@ void MainWindow::createDocks()
     addDockWidget(Qt::RightDockWidgetArea, previewDock);
     tabifyDockWidget(undoDock, previewDock);
     viewMenu_->addAction(previewDock->toggleViewAction());
+    // What the runtime reports goes to the diagnostics; a breakpoint shows its instruction.
+    connect(preview_, &PreviewPanel::reportsChanged, diagnostics_, [this] { diagnostics_->setReports(preview_->reports()); });
+    connect(preview_, &PreviewPanel::breakpointHit, this,
+            [this](int behavior, int instruction) { select(FeatureKind::Behavior, behavior, instruction); });
 }
 
 // A new document gets new lists, models and editors; the old ones go with the old document.
@@ -291,6 +296,8 @@ void MainWindow::setDocument(std::unique_ptr<Document> document)
         // The editor before the model: it then follows an insertion or removal (Document::changed)
         // before the list selects the new row and sets the editor to it.
         featureEditors_[k] = createFeatureEditor(kind, doc, nullptr);
+        if (auto* behaviors = qobject_cast<BehaviorEditor*>(featureEditors_[k]))
+            behaviors->setMonitor(preview_->monitor());  // the preview's live monitor (issue 15)
         models_[k] = new FeatureListModel(doc, kind, view);
         view->setModel(models_[k]);
         view->setDragDropMode(QAbstractItemView::InternalMove);

@@ -102,3 +102,5 @@ set_tests_properties(${soview_cli_tests} gui.soview.AMalformedScenarioExitsOne
 
 # somod's preview with test actors (issue 15, first part).
 somod_gui_test(preview_test preview_test.cpp)
+# Its live monitor in the main window: breakpoints, the threads' arrows, the runtime's reports.
+somod_gui_test(previewmonitor_test previewmonitor_test.cpp)

@@ -9,6 +9,7 @@
 #include <QLabel>
 #include <QListView>
 #include <QMimeData>
+#include <QMouseEvent>
 #include <QPushButton>
 #include <QSplitter>
 #include <QToolButton>
@@ -16,6 +17,7 @@
 #include <algorithm>
 
 #include "../edits.h"
+#include "../planmonitor.h"
 #include "helppane.h"
 #include "instructionform.h"
 #include "planedits.h"
@@ -58,6 +60,7 @@ BehaviorEditor::BehaviorEditor(Document* document, QWidget* parent)
     planView_->setObjectName("planView");
     planView_->setModel(model_);
     planView_->setItemDelegate(new PlanDelegate(planView_));
+    planView_->viewport()->installEventFilter(this);
     planView_->setSelectionMode(QAbstractItemView::ExtendedSelection);
     planView_->setDragDropMode(QAbstractItemView::DragDrop);
     planView_->setDefaultDropAction(Qt::MoveAction);
@@ -326,6 +329,29 @@ void BehaviorEditor::popUpAddMenu()
 FeatureEditor* createBehaviorEditor(Document* document, QWidget* parent)
 {
     return new BehaviorEditor(document, parent);
+}
+
+void BehaviorEditor::setMonitor(PlanMonitor* monitor)
+{
+    monitor_ = monitor;
+    model_->setMonitor(monitor);
+}
+
+// A press in the gutter sets or clears a breakpoint on its row, and selects nothing.
+bool BehaviorEditor::eventFilter(QObject* watched, QEvent* event)
+{
+    if (watched == planView_->viewport() && monitor_ && model_->behavior() >= 0 &&
+        (event->type() == QEvent::MouseButtonPress || event->type() == QEvent::MouseButtonDblClick)) {
+        const auto* mouse = static_cast<QMouseEvent*>(event);
+        const QModelIndex index = planView_->indexAt(mouse->position().toPoint());
+        if (mouse->button() == Qt::LeftButton && index.isValid() &&
+            mouse->position().x() < PlanDelegate::gutterWidth(planView_)) {
+            if (event->type() == QEvent::MouseButtonPress)
+                monitor_->toggleBreakpoint(model_->behavior(), index.row());
+            return true;
+        }
+    }
+    return FeatureEditor::eventFilter(watched, event);
 }
 
 }  // namespace somod::editor

@@ -17,6 +17,7 @@ class CatalogMenu;
 class HelpPane;
 class InstructionForm;
 class PlanModel;
+class PlanMonitor;
 
 // The editor of interaction plans (thesis figures 4.9 and 4.10): the plan as a list with If
 // blocks indented and mistakes marked, the selected instruction's form, the behavior type,
@@ -27,6 +28,9 @@ public:
     explicit BehaviorEditor(Document* document, QWidget* parent = nullptr);
 
     void selectInstruction(int instruction) override;
+    // The preview's live monitor: the plan shows where its threads are, and a click in the
+    // plan's left margin sets or clears a breakpoint there (issue 15).
+    void setMonitor(PlanMonitor* monitor);
 
     QListView* planView() const { return planView_; }
     PlanModel* planModel() const { return model_; }
@@ -48,6 +52,7 @@ public:
 
 protected:
     void refresh() override;
+    bool eventFilter(QObject* watched, QEvent* event) override;
 
 private:
     const Behavior* behavior() const;
@@ -85,6 +90,7 @@ private:
     QAction* cut_;
     QAction* copy_;
     QAction* paste_;
+    PlanMonitor* monitor_ = nullptr;
     QString shownName_;
     std::optional<std::vector<int>> pendingSelection_;
     bool clipboardHasInstructions_ = false;

@@ -9,6 +9,7 @@
 #include <QStyle>
 #include <algorithm>
 
+#include "../planmonitor.h"
 #include "planedits.h"
 #include "somod/common/planblocks.h"
 
@@ -67,9 +68,54 @@ RowLayout rowLayout(const QStyleOptionViewItem& option)
     return layout;
 }
 
+// The preview's marks in the gutter `box`: a breakpoint as a red dot, the threads there as a
+// yellow arrow over it (as debuggers draw them).
+void paintGutter(QPainter* painter, const QRect& box, const QModelIndex& index)
+{
+    const bool breakpoint = index.data(PlanModel::BreakpointRole).toBool();
+    const bool threads = !index.data(PlanModel::ThreadsRole).toStringList().isEmpty();
+    if (!breakpoint && !threads)
+        return;
+    painter->save();
+    painter->setRenderHint(QPainter::Antialiasing);
+    const int side = std::min(box.width(), box.height()) - 2;
+    const QRectF square(box.center().x() - side / 2.0 + 0.5, box.center().y() - side / 2.0 + 0.5, side, side);
+    if (breakpoint) {
+        painter->setPen(QColor(150, 20, 20));
+        painter->setBrush(QColor(220, 40, 40));
+        painter->drawEllipse(square.adjusted(1, 1, -1, -1));
+    }
+    if (threads) {
+        // Inside the dot when there is one, so that both show.
+        const double inset = breakpoint ? side * 0.2 : 0;
+        const QRectF a = square.adjusted(inset, inset, -inset, -inset);
+        const double w = a.width();
+        const QPointF arrow[] = {{a.left(), a.top() + w * 0.25},       {a.left() + w * 0.5, a.top() + w * 0.25},
+                                 {a.left() + w * 0.5, a.top()},        {a.right(), a.center().y()},
+                                 {a.left() + w * 0.5, a.bottom()},     {a.left() + w * 0.5, a.top() + w * 0.75},
+                                 {a.left(), a.top() + w * 0.75}};
+        painter->setPen(QColor(120, 90, 0));
+        painter->setBrush(QColor(250, 200, 30));
+        painter->drawPolygon(arrow, int(std::size(arrow)));
+    }
+    painter->restore();
+}
+
 }  // namespace
 
 PlanModel::PlanModel(Document* document, QObject* parent) : QAbstractListModel(parent), document_(document) {}
+
+void PlanModel::setMonitor(PlanMonitor* monitor)
+{
+    if (monitor_)
+        disconnect(monitor_, nullptr, this, nullptr);
+    monitor_ = monitor;
+    if (monitor_)
+        connect(monitor_, &PlanMonitor::changed, this, [this] {
+            if (!plan_.empty())
+                emit dataChanged(index(0), index(rowCount() - 1), {BreakpointRole, ThreadsRole, Qt::ToolTipRole});
+        });
+}
 
 void PlanModel::load(int behavior)
 {
@@ -127,6 +173,8 @@ QVariant PlanModel::data(const QModelIndex& index, int role) const
     case ArgumentsRole: return argumentsText(instruction);
     case DepthRole: return depths_[row];
     case ErrorRole: return marks.empty() ? 0 : error ? 2 : 1;
+    case BreakpointRole: return monitor_ && monitor_->hasBreakpoint(behavior_, index.row());
+    case ThreadsRole: return monitor_ ? monitor_->threadsAt(behavior_, index.row()) : QStringList();
     case Qt::DecorationRole:
         if (marks.empty())
             return {};
@@ -134,6 +182,9 @@ QVariant PlanModel::data(const QModelIndex& index, int role) const
                                                          : QStyle::SP_MessageBoxWarning);
     case Qt::ToolTipRole: {
         QStringList lines;
+        if (monitor_)
+            for (const auto& thread : monitor_->threadsAt(behavior_, index.row()))
+                lines << tr("Here now: %1").arg(thread);
         for (const auto& mark : marks)
             lines << (mark.error ? tr("Error: %1") : tr("Warning: %1")).arg(mark.message);
         return lines.isEmpty() ? QVariant() : QVariant(lines.join('\n'));
@@ -207,6 +258,12 @@ bool PlanModel::dropMimeData(const QMimeData* data, Qt::DropAction action, int r
     return false;  // nothing for the view to remove: the editor makes the edit
 }
 
+int PlanDelegate::gutterWidth(const QWidget* view)
+{
+    const QStyle* style = view ? view->style() : QApplication::style();
+    return 2 * margin + style->pixelMetric(QStyle::PM_SmallIconSize, nullptr, view);
+}
+
 void PlanDelegate::paint(QPainter* painter, const QStyleOptionViewItem& option, const QModelIndex& index) const
 {
     QStyleOptionViewItem opt = option;
@@ -223,6 +280,8 @@ void PlanDelegate::paint(QPainter* painter, const QStyleOptionViewItem& option, 
     const RowLayout layout = rowLayout(opt);
     const QRect rect = opt.rect;
     int x = rect.left() + margin;
+    paintGutter(painter, QRect(x, rect.top(), layout.icon, rect.height()), index);
+    x += layout.icon + margin;
     if (!icon.isNull())
         icon.paint(painter, QRect(x, rect.top() + (rect.height() - layout.icon) / 2, layout.icon, layout.icon));
     x += layout.icon + margin;
@@ -273,7 +332,7 @@ QSize PlanDelegate::sizeHint(const QStyleOptionViewItem& option, const QModelInd
     QStyleOptionViewItem opt = option;
     initStyleOption(&opt, index);
     const RowLayout layout = rowLayout(opt);
-    const int width = 2 * margin + layout.icon + layout.number + 4 * margin +
+    const int width = 3 * margin + 2 * layout.icon + layout.number + 4 * margin +
                       index.data(PlanModel::DepthRole).toInt() * layout.indent + layout.nameColumn +
                       opt.fontMetrics.horizontalAdvance(index.data(PlanModel::ArgumentsRole).toString());
     return {width, std::max(opt.fontMetrics.height(), layout.icon) + 6};

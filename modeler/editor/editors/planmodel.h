@@ -11,6 +11,8 @@ class QMimeData;
 
 namespace somod::editor {
 
+class PlanMonitor;
+
 // A diagnostic about an instruction, and which of its arguments (-1: the instruction).
 struct InstructionMark {
     int argument = -1;
@@ -24,9 +26,13 @@ struct InstructionMark {
 class PlanModel final : public QAbstractListModel {
     Q_OBJECT
 public:
-    enum Role { DepthRole = Qt::UserRole + 1, NameRole, ArgumentsRole, ErrorRole };
+    // BreakpointRole: a breakpoint is set there; ThreadsRole: the preview's threads there (their
+    // labels), both from the monitor.
+    enum Role { DepthRole = Qt::UserRole + 1, NameRole, ArgumentsRole, ErrorRole, BreakpointRole, ThreadsRole };
 
     explicit PlanModel(Document* document, QObject* parent = nullptr);
+    // The preview's live monitor (null: none); its changes repaint the rows.
+    void setMonitor(PlanMonitor* monitor);
 
     // Loads behavior `behavior` (-1: none) as the document holds it now, with its diagnostics.
     void load(int behavior);
@@ -51,18 +57,22 @@ signals:
 
 private:
     Document* document_;
+    PlanMonitor* monitor_ = nullptr;
     int behavior_ = -1;
     std::vector<Instruction> plan_;
     std::vector<int> depths_;
     std::vector<std::vector<InstructionMark>> marks_;
 };
 
-// Draws a plan row as the file reads: the diagnostic icon, the instruction number, the If
-// indentation, the instruction name in bold and its parameters.
+// Draws a plan row as the file reads: the preview's gutter (a breakpoint's red dot, an arrow
+// where a thread is), the diagnostic icon, the instruction number, the If indentation, the
+// instruction name in bold and its parameters.
 class PlanDelegate final : public QStyledItemDelegate {
     Q_OBJECT
 public:
     using QStyledItemDelegate::QStyledItemDelegate;
+    // The gutter's width in `view`: a click there toggles a breakpoint.
+    static int gutterWidth(const QWidget* view);
     void paint(QPainter* painter, const QStyleOptionViewItem& option, const QModelIndex& index) const override;
     QSize sizeHint(const QStyleOptionViewItem& option, const QModelIndex& index) const override;
 };

@@ -13,6 +13,7 @@
 #include <QVBoxLayout>
 
 #include "document.h"
+#include "planmonitor.h"
 #include "somod/formats/fileio.h"
 #include "objectview.h"
 
@@ -44,10 +45,14 @@ PreviewPanel::PreviewPanel(view::ObjectView* view, QWidget* parent) : QWidget(pa
     play_->setCheckable(true);
     auto* stepButton = new QPushButton(tr("Step"), this);
     stepButton->setObjectName("previewStep");
+    stepButton->setToolTip(tr("On to the next instruction a plan thread runs"));
+    auto* frameButton = new QPushButton(tr("Next frame"), this);
+    frameButton->setObjectName("previewNextFrame");
     auto* restartButton = new QPushButton(tr("Restart"), this);
     restartButton->setObjectName("previewRestart");
     buttons->addWidget(play_);
     buttons->addWidget(stepButton);
+    buttons->addWidget(frameButton);
     buttons->addWidget(restartButton);
     layout->addLayout(buttons);
     frame_ = new QSlider(Qt::Horizontal, this);
@@ -83,9 +88,14 @@ PreviewPanel::PreviewPanel(view::ObjectView* view, QWidget* parent) : QWidget(pa
             status_->setText(error);
     });
 
+    monitor_ = new PlanMonitor(this);
     timer_ = new QTimer(this);
     timer_->setInterval(40);  // the scenario's 25 frames a second
-    connect(timer_, &QTimer::timeout, this, &PreviewPanel::step);
+    connect(timer_, &QTimer::timeout, this, [this] {
+        session_.step();
+        stopAtBreakpoint();
+        show();
+    });
     connect(actors_, &QSpinBox::valueChanged, this, [this](int count) {
         pause();
         session_.setActorCount(count);
@@ -96,6 +106,10 @@ PreviewPanel::PreviewPanel(view::ObjectView* view, QWidget* parent) : QWidget(pa
     connect(askButton, &QPushButton::clicked, this, &PreviewPanel::ask);
     connect(play_, &QPushButton::toggled, this, [this](bool on) { on ? play() : pause(); });
     connect(stepButton, &QPushButton::clicked, this, [this] {
+        pause();
+        stepInstruction();
+    });
+    connect(frameButton, &QPushButton::clicked, this, [this] {
         pause();
         step();
     });
@@ -113,6 +127,7 @@ void PreviewPanel::setDocument(Document* document)
     pause();
     document_ = document;
     session_ = PreviewSession();
+    monitor_->clear();
     if (document_) {
         // After the view has put the edit in (it connected first), the preview plays it again.
         connect(document_, &Document::changed, this, [this] { reload(); });
@@ -202,7 +217,85 @@ bool PreviewPanel::playing() const
 void PreviewPanel::step()
 {
     session_.step();
+    stopAtBreakpoint();
     show();
+}
+
+void PreviewPanel::stepInstruction()
+{
+    const int frames = session_.stepToInstruction();
+    if (!stopAtBreakpoint()) {
+        const auto& executed = session_.record().lastExecuted();
+        status_->setText(executed.empty() ? tr("%n frame(s) on: no thread ran an instruction", nullptr, frames)
+                                          : tr("%n frame(s) on, to frame %1", nullptr, frames).arg(session_.frame()));
+    }
+    show();
+}
+
+bool PreviewPanel::stopAtBreakpoint()
+{
+    const auto* player = session_.player();
+    if (!player)
+        return false;
+    for (const auto& executed : session_.record().lastExecuted()) {
+        const int behavior = int(executed.behavior), instruction = int(executed.instruction);
+        if (!monitor_->hasBreakpoint(behavior, instruction))
+            continue;
+        pause();
+        const auto& model = player->scene().instance(0).definition().model();
+        const auto& b = model.behaviors[executed.behavior];
+        status_->setText(tr("Paused at the breakpoint on %1, instruction %2 (%3), frame %4")
+                             .arg(QString::fromStdString(b.name))
+                             .arg(instruction + 1)
+                             .arg(QString::fromStdString(b.plan[executed.instruction].name))
+                             .arg(session_.frame()));
+        emit breakpointHit(behavior, instruction);
+        return true;
+    }
+    return false;
+}
+
+void PreviewPanel::updateMonitor()
+{
+    std::vector<PlanMonitor::Thread> threads;
+    if (const auto* player = session_.player()) {
+        const auto& rows = session_.record().requests();
+        for (const auto& state : player->scene().threadStates()) {
+            if (state.instance != 0)
+                continue;
+            PlanMonitor::Thread thread;
+            thread.behavior = int(state.behavior);
+            thread.instruction = int(state.instruction);
+            thread.label = state.request < rows.size() ? QString::fromStdString(rows[state.request].label)
+                                                       : tr("object control");
+            thread.waiting = QString::fromUtf8(state.waitingFor.data(), qsizetype(state.waitingFor.size()));
+            threads.push_back(std::move(thread));
+        }
+    }
+    monitor_->setThreads(std::move(threads));
+}
+
+std::vector<Diagnostic> PreviewPanel::reports() const
+{
+    std::vector<Diagnostic> out;
+    const auto& record = session_.record();
+    for (const auto& event : record.events()) {
+        if (event.kind == PreviewRecord::Event::Kind::Reach && !event.error)
+            continue;  // a gesture that came close enough is no news
+        Diagnostic d;
+        d.severity = event.error ? Severity::Error : Severity::Warning;
+        d.file = document_ ? document_->fileName().toStdString() : std::string();
+        const std::string who = event.request < record.requests().size() ? record.requests()[event.request].label + ": "
+                                                                         : std::string();
+        d.message = "preview, frame " + std::to_string(event.frame) + ": " + who + event.message;
+        if (event.behavior != PreviewRecord::none) {
+            d.subject.kind = FeatureKind::Behavior;
+            d.subject.index = int(event.behavior);
+            d.subject.instruction = event.instruction != PreviewRecord::none ? int(event.instruction) : -1;
+        }
+        out.push_back(std::move(d));
+    }
+    return out;
 }
 
 void PreviewPanel::seek(std::int64_t frame)
@@ -284,6 +377,15 @@ void PreviewPanel::show()
     frame_->setValue(int(session_.frame()));
     seeking_ = false;
     frameLabel_->setText(tr("frame %1 of %2").arg(session_.frame()).arg(session_.furthest()));
+    updateMonitor();
+    const auto events = session_.record().events().size();
+    if (events != reported_ || session_.generation() != reportedGeneration_) {
+        const bool news = events != reported_ || events > 0;
+        reported_ = events;
+        reportedGeneration_ = session_.generation();
+        if (news)
+            emit reportsChanged();
+    }
     // The interactions offered change with the object's state.
     if (player) {
         QStringList offered, listed;
@@ -294,6 +396,7 @@ void PreviewPanel::show()
         if (offered != listed)
             refreshChoices();
     }
+    emit changed();
 }
 
 }  // namespace somod::editor

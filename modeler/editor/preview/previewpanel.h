@@ -19,6 +19,7 @@ class ObjectView;
 namespace somod::editor {
 
 class Document;
+class PlanMonitor;
 
 // The Preview dock (issue 15, first part; docs/modeler.md "Preview"): rehearse the object being
 // edited with test actors. Choose 0 to 5 actors, ask for an interaction (the list shows what the
@@ -34,10 +35,15 @@ public:
 
     void setDocument(Document* document);
     PreviewSession& session() { return session_; }
+    // The live monitor the behavior editor draws: where the threads are, the breakpoints.
+    PlanMonitor* monitor() const { return monitor_; }
     void play();
     void pause();
     bool playing() const;
+    // One frame on (the Next frame button); frames on to the next instruction a thread runs
+    // (Step). Playing or stepping onto a breakpoint pauses there.
     void step();
+    void stepInstruction();
     void seek(std::int64_t frame);
     void restart();
     // Asks for the interaction chosen in the list by the actor chosen (the panel's Ask button).
@@ -46,11 +52,25 @@ public:
     // The preview as a scenario file `sotool play` replays, and one read back; false with the reason.
     bool saveTo(const QString& path, QString& error);
     bool loadFrom(const QString& path, QString& error);
+    // What the runtime reported so far (reach errors, requests unavailable or failed, notes),
+    // each about the instruction it comes from where known, for the diagnostics panel.
+    std::vector<Diagnostic> reports() const;
+
+signals:
+    // The preview shows another frame or another simulation (the timeline follows).
+    void changed();
+    // The runtime's reports changed (reports()).
+    void reportsChanged();
+    // Play or Step stopped at the breakpoint on (behavior, instruction).
+    void breakpointHit(int behavior, int instruction);
 
 private:
     void reload();
     void show();
     void refreshChoices();
+    // After a frame played by Play or Step: pauses at a breakpoint the frame ran onto.
+    bool stopAtBreakpoint();
+    void updateMonitor();
 
     QPointer<Document> document_;
     view::ObjectView* view_;
@@ -63,6 +83,9 @@ private:
     QSlider* frame_ = nullptr;
     QLabel* frameLabel_ = nullptr;
     QLabel* status_ = nullptr;
+    PlanMonitor* monitor_ = nullptr;
+    std::size_t reported_ = 0;          // events in the reports last sent
+    std::uint64_t reportedGeneration_ = 0;
     bool seeking_ = false;
     bool aloneChosen_ = false;  // the designer chose "the object alone"
 };

@@ -24,7 +24,7 @@ std::string describeReach(const runtime::TraceRecord& record, double tolerance)
 {
     char number[32];
     std::snprintf(number, sizeof number, "%.1f", record.errorMm);
-    std::string text = "gesture '" + std::string(record.gesture) + "' (" + std::string(record.hand) + " hand) ";
+    std::string text = "gesture '" + std::string(record.gesture) + "' (" + std::string(record.hand) + ") ";
     text += record.errorMm > tolerance ? "out of reach by " + std::string(number) + " mm"
                                        : "reached within " + std::string(number) + " mm";
     return text;
@@ -90,8 +90,7 @@ void PreviewRecord::write(const runtime::TraceRecord& record)
         event.frame = record.frame;
         event.request = record.request;
         event.error = event.kind != Event::Kind::Stopped;
-        event.message = std::string(record.behavior) + " " + std::string(record.status) +
-                        (record.reason.empty() ? std::string() : ": " + std::string(record.reason));
+        event.message = std::string(record.status) + (record.reason.empty() ? std::string() : ": " + std::string(record.reason));
         // The instruction its thread was at, from the request's row.
         for (const auto& row : requests_)
             if (row.request == record.request && !row.spans.empty()) {

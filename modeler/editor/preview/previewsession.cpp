@@ -155,7 +155,8 @@ int PreviewSession::stepToInstruction(int maxFrames)
     while (player_ && frames < maxFrames) {
         step();
         ++frames;
-        if (!record_->lastExecuted().empty())
+        // On to an instruction, or to the end of the requests (nothing more to step to).
+        if (!record_->lastExecuted().empty() || player_->finished())
             break;
     }
     return frames;
@@ -180,22 +181,6 @@ void PreviewSession::restart()
 std::int64_t PreviewSession::frame() const
 {
     return player_ ? player_->scene().frame() : 0;
-}
-
-void PreviewSession::setBreakpoint(Breakpoint at, bool on)
-{
-    if (on)
-        breakpoints_.insert(at);
-    else
-        breakpoints_.erase(at);
-}
-
-std::optional<PreviewSession::Breakpoint> PreviewSession::atBreakpoint() const
-{
-    for (const auto& executed : record_->lastExecuted())
-        if (const Breakpoint at{executed.behavior, executed.instruction}; breakpoints_.contains(at))
-            return at;
-    return std::nullopt;
 }
 
 }  // namespace somod::editor

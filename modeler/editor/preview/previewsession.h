@@ -3,7 +3,6 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
-#include <set>
 #include <string>
 #include <vector>
 
@@ -38,7 +37,9 @@ public:
 
     // One frame on; to frame `frame` (played again from 0 when it is behind); frame 0 with no requests.
     void step();
-    // Frames on until a thread executes an instruction, at most `maxFrames`; the frames played.
+    // Frames on until a thread executes an instruction or every request has ended, at most
+    // `maxFrames`; the frames played.
+    // (What the last frame executed, for breakpoints: record().lastExecuted().)
     int stepToInstruction(int maxFrames = 25 * 60);
     void seek(std::int64_t frame);
     void restart();
@@ -48,17 +49,6 @@ public:
     std::int64_t furthest() const { return record_->end(); }
     const PreviewRecord& record() const { return *record_; }
 
-    // Breakpoints: (behavior, instruction) of the object's plans. atBreakpoint() says whether the
-    // last frame played executed one, and which (the first).
-    struct Breakpoint {
-        std::uint32_t behavior = 0;
-        std::uint32_t instruction = 0;
-        auto operator<=>(const Breakpoint&) const = default;
-    };
-    void setBreakpoint(Breakpoint at, bool on);
-    bool hasBreakpoint(Breakpoint at) const { return breakpoints_.contains(at); }
-    const std::set<Breakpoint>& breakpoints() const { return breakpoints_; }
-    std::optional<Breakpoint> atBreakpoint() const;
 
     // The simulation now (null without a valid object), and a number that changes whenever it is
     // a new one (played again from frame 0).
@@ -86,7 +76,6 @@ private:
     // On the heap: the players' scenes write to it, and the session may move.
     std::unique_ptr<PreviewRecord> record_ = std::make_unique<PreviewRecord>();
     std::shared_ptr<const runtime::ActorKit> kit_;  // loaded once, shared by every player
-    std::set<Breakpoint> breakpoints_;
     std::uint64_t generation_ = 0;
 };
 
