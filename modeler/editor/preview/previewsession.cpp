@@ -198,4 +198,17 @@ std::optional<PreviewSession::Breakpoint> PreviewSession::atBreakpoint() const
     return std::nullopt;
 }
 
+bool PreviewSession::moveActor(std::size_t actor, const runtime::Vector& position)
+{
+    if (actor >= actors_.size())
+        return false;
+    auto& moved = actors_[actor];
+    moved.position = position;
+    // Facing the origin, as setActorCount places them (yaw 0 faces +z); on it, as it faced.
+    if (position.x() != 0 || position.z() != 0)
+        moved.yaw = std::atan2(-position.x(), -position.z()) * 180 / pi;
+    replay(frame(), furthest());
+    return true;
+}
+
 }  // namespace somod::editor

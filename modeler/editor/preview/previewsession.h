@@ -71,6 +71,11 @@ public:
     // last frame; false with the reason when it is not a preview of one object.
     bool load(const runtime::Scenario& scenario, std::string& error);
 
+    // Test actor `actor` to stand at `position` (on the floor), turned to face the object's origin.
+    // The actors changed: played again with the same requests to the same frame, recorded again
+    // as far as it went. False when there is no such actor.
+    bool moveActor(std::size_t actor, const runtime::Vector& position);
+
 private:
     // A new simulation: recorded anew from frame 0 to `recordTo`, shown at `shown` (<= recordTo).
     void replay(std::int64_t shown, std::int64_t recordTo);
