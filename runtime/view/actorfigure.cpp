@@ -34,8 +34,9 @@ float boneRadius(double length, bool hand)
 }  // namespace
 
 ActorFigure::ActorFigure(const runtime::SmartObjUser& user, Qt3DCore::QEntity* parent, const ActorShading& shading)
-    : root_(new Qt3DCore::QEntity(parent)), shading_(shading)
+    : root_(new Qt3DCore::QEntity(parent)), displacement_(new Qt3DCore::QTransform(root_)), shading_(shading)
 {
+    root_->addComponent(displacement_);
     if (const auto* articulated = dynamic_cast<const runtime::ArticulatedActor*>(&user))
         buildSkeleton(*articulated);
     else if (!dynamic_cast<const runtime::DirectUser*>(&user))
@@ -174,6 +175,13 @@ void ActorFigure::update(const runtime::SmartObjUser& user, const runtime::World
     for (auto& piece : pieces_)
         if (piece.transform)
             piece.transform->setMatrix(piece.world);
+}
+
+void ActorFigure::setDisplacement(const QMatrix4x4& by)
+{
+    // The skinned pieces' joint frames are in the world, under their entity's model matrix: the
+    // root's transform carries them along with the kinematic actor's pieces.
+    displacement_->setMatrix(by);
 }
 
 Bounds ActorFigure::bounds() const

@@ -57,6 +57,10 @@ public:
     Bounds bounds() const;
     // The head's top, to follow or frame the actor.
     QVector3D head() const { return head_; }
+    // The whole figure drawn displaced by `by` (world) from where update() puts it, until set
+    // back to the identity: an actor the designer drags, before the simulation is played with it
+    // there. pieces(), bounds() and head() stay where the runtime has the actor.
+    void setDisplacement(const QMatrix4x4& by);
 
     static QColor bodyColor() { return {70, 110, 170}; }
     static QColor skinColor() { return {225, 175, 140}; }
@@ -67,6 +71,7 @@ private:
     void buildKinematic();
 
     Qt3DCore::QEntity* root_;
+    Qt3DCore::QTransform* displacement_;  // the root's, over every piece
     ActorShading shading_;
     std::vector<Piece> pieces_;
     // The articulated actor's pieces' frames, as the skinned meshes' `joints` uniform (a piece

@@ -45,6 +45,7 @@ public:
     const ObjectScene& object(std::size_t instance) const { return *objects_[instance]; }
     std::size_t actorCount() const { return actors_.size(); }
     const ActorFigure& actor(std::size_t user) const { return *actors_[user]; }
+    ActorFigure& actor(std::size_t user) { return *actors_[user]; }
     // Around everything drawn.
     Bounds bounds() const;
     // The instance whose part is nearest along a ray, if any.
