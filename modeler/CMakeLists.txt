@@ -38,6 +38,7 @@ target_link_libraries(somod_editor PUBLIC somod::formats Qt6::Widgets PRIVATE Ei
 # The 3D view (modeler/view, docs/view.md): Qt3D in the main window, drawn with the drawing library
 # somod shares with soview (runtime/view).
 target_sources(somod_editor PRIVATE
+  view/actordrag.cpp
   view/manipulator.cpp
   view/objectview.cpp
   view/objectviewedits.cpp

@@ -343,6 +343,8 @@ void ObjectView::frameAll()
 {
     framePending_ = false;
     auto bounds = scene_->bounds();
+    if (shownScene_ && simulation_)
+        bounds.add(simulation_->bounds());  // the preview's actors too
     if (bounds.empty) {
         bounds.add({-500, 0, -500});
         bounds.add({500, 1000, 500});
@@ -412,6 +414,10 @@ bool ObjectView::eventFilter(QObject* watched, QEvent* event)
     case QEvent::KeyPress: {
         // The Qt3D window is not a widget: its keys reach the window's shortcuts from here.
         const auto* key = static_cast<QKeyEvent*>(event);
+        if (key->key() == Qt::Key_Escape && actorDrag_.pressed()) {
+            endActorDrag();  // before any shortcut of Escape's: the actor back where it stands
+            return true;
+        }
         if (triggerShortcut(*key, viewActions() + window()->findChildren<QAction*>()))
             return true;
         if (key->key() == Qt::Key_Escape && manipulator_->dragging()) {
@@ -431,12 +437,16 @@ void ObjectView::mousePress(QMouseEvent* event)
 {
     framePending_ = false;
     container_->setFocus();
+    if (actorDrag_.pressed())
+        return;  // another button while an actor is carried
     if (event->button() == Qt::LeftButton && !(event->modifiers() & Qt::ShiftModifier)) {
         if (const auto axis = manipulator_->handleAt(camera_, event->position())) {
             manipulator_->beginDrag(*axis, camera_, event->position());
             handleDrag_ = true;
             return;
         }
+        if (pressActor(event->position()))
+            return;
     }
     cameraDrag_.press(*event);
 }
@@ -447,8 +457,15 @@ void ObjectView::mouseMove(QMouseEvent* event)
         showDrag(manipulator_->drag(camera_, event->position()));
         return;
     }
+    if (actorDrag_.pressed()) {
+        if (actorDrag_.move(camera_, event->position()))
+            showActorDrag();
+        return;
+    }
     if (cameraDrag_.move(event->position(), camera_))
         updateCamera();
+    else
+        hoverActors(event->position());
 }
 
 void ObjectView::mouseRelease(QMouseEvent* event)
@@ -459,11 +476,26 @@ void ObjectView::mouseRelease(QMouseEvent* event)
         commit(step);
         return;
     }
+    if (actorDrag_.pressed() && event->button() == Qt::LeftButton) {
+        const std::size_t actor = *actorDrag_.actor();
+        const auto moved = actorDrag_.release(camera_, event->position());
+        endActorDrag();
+        if (moved)
+            emit actorMoved(actor, *moved);
+        else
+            pickAt(event->position());  // a click on an actor is one on what is behind it
+        return;
+    }
     if (cameraDrag_.release() != CameraDrag::Mode::Orbit || !cameraDrag_.clicked())
         return;
-    // A click: the feature under the mouse.
+    pickAt(event->position());
+}
+
+// A click: the feature under the mouse.
+void ObjectView::pickAt(const QPointF& pixel)
+{
     QVector3D origin, direction;
-    camera_.ray(event->position(), origin, direction);
+    camera_.ray(pixel, origin, direction);
     const auto hit = scene_->pick(origin, direction);
     if (!hit)
         return;
@@ -471,8 +503,51 @@ void ObjectView::mouseRelease(QMouseEvent* event)
     emit picked(hit->kind, hit->index);
 }
 
+bool ObjectView::pressActor(const QPointF& pixel)
+{
+    const auto actor = shownScene_ ? ActorDrag::actorAt(*shownScene_, camera_, pixel) : std::nullopt;
+    if (!actor)
+        return false;
+    actorDrag_.press(*shownScene_, *actor, camera_, pixel);
+    if (actorDrag_.pressed())
+        view_->window()->setCursor(Qt::ClosedHandCursor);
+    return actorDrag_.pressed();
+}
+
+void ObjectView::showActorDrag()
+{
+    if (!simulation_ || !actorDrag_.dragging() || *actorDrag_.actor() >= simulation_->actorCount())
+        return;
+    simulation_->actor(*actorDrag_.actor()).setDisplacement(actorDrag_.displacement());
+    view_->markChanged();
+}
+
+// The drag over (released or cancelled): the actor drawn where the simulation has it.
+void ObjectView::endActorDrag()
+{
+    if (const auto actor = actorDrag_.actor(); actor && simulation_ && *actor < simulation_->actorCount())
+        simulation_->actor(*actor).setDisplacement({});
+    actorDrag_.cancel();
+    overActor_ = false;
+    view_->window()->unsetCursor();
+    view_->markChanged();
+}
+
+void ObjectView::hoverActors(const QPointF& pixel)
+{
+    const bool over = shownScene_ && ActorDrag::actorAt(*shownScene_, camera_, pixel);
+    if (over == std::exchange(overActor_, over))
+        return;
+    if (over)
+        view_->window()->setCursor(Qt::OpenHandCursor);
+    else
+        view_->window()->unsetCursor();
+}
+
 void ObjectView::showSimulation(const runtime::Scene* scene, std::uint64_t generation)
 {
+    if (actorDrag_.pressed() && (!scene || *actorDrag_.actor() >= scene->userCount()))
+        endActorDrag();  // its actor is gone
     if (!scene) {
         if (simulation_)
             simulation_->clear();
@@ -488,6 +563,7 @@ void ObjectView::showSimulation(const runtime::Scene* scene, std::uint64_t gener
         shownGeneration_ = generation;
     }
     simulation_->update(*scene);
+    showActorDrag();  // a new simulation's figure too, while the preview plays on under a drag
     if (document_ && scene->instanceCount() > 0)
         scene_->placeParts(SceneDrawing::partWorldsNow(*scene, 0, partWorlds(document_->object())));
     view_->markChanged();

@@ -7,6 +7,7 @@
 #include <optional>
 #include <vector>
 
+#include "actordrag.h"
 #include "cameradrag.h"
 #include "manipulator.h"
 #include "objectscene.h"
@@ -96,6 +97,9 @@ public:
 signals:
     // A click in the view chose this feature.
     void picked(somod::FeatureKind kind, int index);
+    // A test actor of the simulation shown was dragged (the drag is drawn, the simulation
+    // untouched): its feet, which stood where the simulation had them, to `floorPoint` (y 0).
+    void actorMoved(std::size_t actor, QVector3D floorPoint);
     // The view's warnings changed (parts shown as placeholders).
     void warningsChanged(const QStringList& warnings);
 
@@ -113,6 +117,12 @@ private:
     void mousePress(QMouseEvent* event);
     void mouseMove(QMouseEvent* event);
     void mouseRelease(QMouseEvent* event);
+    void pickAt(const QPointF& pixel);
+    // The simulation's actors under the mouse: dragged, or shown as draggable by the cursor.
+    bool pressActor(const QPointF& pixel);
+    void showActorDrag();
+    void endActorDrag();
+    void hoverActors(const QPointF& pixel);
     // Applies a displacement to the selection: one undo step, or a step of the action being defined.
     void commit(const Displacement& step);
     void showDrag(const Displacement& step);
@@ -137,6 +147,8 @@ private:
 
     // The mouse: what the press began.
     CameraDrag cameraDrag_;
+    ActorDrag actorDrag_;
+    bool overActor_ = false;  // the cursor says an actor can be dragged
     bool handleDrag_ = false;  // a manipulator's handle is being dragged
     bool framePending_ = false;
 
