@@ -104,6 +104,23 @@ PreviewPanel::PreviewPanel(view::ObjectView* view, QWidget* parent) : QWidget(pa
         if (!seeking_)
             seek(frame);
     });
+    // A test actor dragged in the view: its feet went from where it stands now to `feet`; it
+    // starts as far from where it started, and the preview plays again to the same frame.
+    connect(view_, &view::ObjectView::actorMoved, this, [this](std::size_t actor, QVector3D feet) {
+        const auto* player = session_.player();
+        if (!player || actor >= std::size_t(session_.actorCount()))
+            return;
+        const runtime::Vector now = player->scene().user(std::uint32_t(actor)).position();
+        const auto moved = session_.scenario().actors[actor];
+        const runtime::Vector start =
+            moved.position + runtime::Vector(double(feet.x()) - now.x(), 0, double(feet.z()) - now.z());
+        session_.moveActor(actor, start);
+        show();
+        status_->setText(tr("%1 moved to (%2, %3)")
+                             .arg(QString::fromStdString(moved.name))
+                             .arg(start.x(), 0, 'f', 0)
+                             .arg(start.z(), 0, 'f', 0));
+    });
 }
 
 void PreviewPanel::setDocument(Document* document)
