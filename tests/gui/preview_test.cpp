@@ -2,7 +2,6 @@
 // desk's open_1 rehearsed with a test actor, scrubbed back and forth, edited while it plays.
 #include <QComboBox>
 #include <QDir>
-#include <QHBoxLayout>
 #include <QPainter>
 #include <QPushButton>
 #include <QSlider>
@@ -13,6 +12,7 @@
 #include "document.h"
 #include "guitest.h"
 #include "objectview.h"
+#include "previewdesk.h"
 #include "previewpanel.h"
 #include "somod/runtime/actor/articulatedactor.h"
 #include "undocommands.h"
@@ -22,24 +22,7 @@ using namespace somod;
 
 namespace {
 
-struct Desk {
-    std::unique_ptr<editor::Document> document;  // outlives the window
-    QWidget window;
-    view::ObjectView* view = new view::ObjectView;
-    editor::PreviewPanel* panel = new editor::PreviewPanel(view);
-    Desk()
-    {
-        std::vector<Diagnostic> diagnostics;
-        document = editor::Document::open(guitest::sourcePath("templates/desk/desk.so"), diagnostics);
-        auto* layout = new QHBoxLayout(&window);
-        layout->addWidget(view, 1);
-        layout->addWidget(panel);
-        window.resize(1400, 800);
-        view->setDocument(document.get());
-        panel->setDocument(document.get());
-        window.show();
-    }
-    const runtime::Scene& scene() { return panel->session().player()->scene(); }
+struct Desk : guitest::PreviewDesk {
     int drawer() const
     {
         const auto& parts = document->object().parts;
