@@ -102,3 +102,5 @@ set_tests_properties(${soview_cli_tests} gui.soview.AMalformedScenarioExitsOne
 
 # somod's preview with test actors (issue 15, first part).
 somod_gui_test(preview_test preview_test.cpp)
+# The preview's test actors dragged on the floor in the view (issue 15).
+somod_gui_test(actordrag_test actordrag_test.cpp)
