@@ -104,3 +104,5 @@ set_tests_properties(${soview_cli_tests} gui.soview.AMalformedScenarioExitsOne
 somod_gui_test(preview_test preview_test.cpp)
 # Its live monitor in the main window: breakpoints, the threads' arrows, the runtime's reports.
 somod_gui_test(previewmonitor_test previewmonitor_test.cpp)
+# The preview's test actors dragged on the floor in the view (issue 15).
+somod_gui_test(actordrag_test actordrag_test.cpp)
