@@ -25,6 +25,8 @@ add_library(somod_editor STATIC
   editor/editors/planmodel.cpp
   editor/featurelistmodel.cpp
   editor/preview/previewpanel.cpp
+  editor/preview/previewtimeline.cpp
+  editor/preview/previewtimelinedrawing.cpp
   editor/preview/previewrecord.cpp
   editor/preview/previewsession.cpp
   editor/mainwindow.cpp
