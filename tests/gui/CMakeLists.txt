@@ -102,3 +102,5 @@ set_tests_properties(${soview_cli_tests} gui.soview.AMalformedScenarioExitsOne
 
 # somod's preview with test actors (issue 15, first part).
 somod_gui_test(preview_test preview_test.cpp)
+# Its timeline: requests, slots, variables, commands and events against the frames.
+somod_gui_test(timeline_test timeline_test.cpp)
