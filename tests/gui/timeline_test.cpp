@@ -1,7 +1,7 @@
 // The preview's timeline (issue 15; docs/modeler.md "Timeline") used as a designer would: the
 // desk's open_1 read off its rows and scrubbed by dragging, three actors through the automatic
-// door on three slots, and what goes wrong (a request found unavailable, a gesture out of reach)
-// marked at the frame it happened.
+// door on three slots, what goes wrong (a request found unavailable, a gesture out of reach)
+// marked at the frame it happened, the ruler at 30 s and at 30 frames, two commands at once.
 #include <QHBoxLayout>
 #include <QScrollArea>
 #include <QSignalSpy>
@@ -122,6 +122,7 @@ private slots:
     void aRequestFoundUnavailableIsMarkedWhereItEnded();
     void aGestureOutOfReachIsMarkedWhereTheHandStopped();
     void readsAtThirtySecondsAndZoomedToThirtyFrames();
+    void overlappingCommandsGoOnLanesOfTheirOwn();
 };
 
 void TimelineTest::showsTheDesksOpen1AndDraggingMovesTheFrame()
@@ -427,6 +428,33 @@ void TimelineTest::readsAtThirtySecondsAndZoomedToThirtyFrames()
         turnWheel(timeline, QPoint(x, y), -1, Qt::ControlModifier);
     QCOMPARE(timeline->xOf(0), plot.left());
     QCOMPARE(timeline->xOf(750), plot.right());
+}
+
+void TimelineTest::overlappingCommandsGoOnLanesOfTheirOwn()
+{
+    // test1 opens the drawer while test2 moves the lamp: the two commands overlap in time.
+    Preview desk("templates/desk/desk.so");
+    QVERIFY(QTest::qWaitForWindowExposed(&desk.window));
+    desk.panel->findChild<QSpinBox*>("previewActors")->setValue(2);
+    desk.ask(0, "open_1");
+    desk.ask(1, "move_lamp");
+    QVERIFY(desk.playUntilTheRequestsEnd());
+    const auto& commands = desk.record().commands();
+    QCOMPARE(commands.size(), std::size_t(2));
+    QCOMPARE(commands[0].command, std::string("open_1"));
+    QCOMPARE(commands[1].command, std::string("move_lamp"));
+    QVERIFY(commands[1].from < commands[0].to);
+    // Two lanes, each command found on its own where both run.
+    const QRect row = desk.timeline->rowRect(desk.row("commands"));
+    QVERIFY(row.height() > desk.timeline->rowRect(desk.row("events")).height() * 3 / 2);
+    const int x = (desk.timeline->xOf(commands[1].from) + desk.timeline->xOf(commands[0].to)) / 2;
+    const auto upper = desk.timeline->hitAt(QPoint(x, row.top() + row.height() / 4));
+    const auto lower = desk.timeline->hitAt(QPoint(x, row.bottom() - row.height() / 4));
+    QVERIFY(upper && lower);
+    QCOMPARE(upper->index, std::size_t(0));
+    QCOMPARE(lower->index, std::size_t(1));
+    QCOMPARE(desk.document->object().behaviors[desk.behavior("move_lamp")].plan.at(lower->instruction).name,
+             std::string("DoCmd"));
 }
 
 QTEST_MAIN(TimelineTest)
