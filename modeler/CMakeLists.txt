@@ -26,6 +26,8 @@ add_library(somod_editor STATIC
   editor/featurelistmodel.cpp
   editor/planmonitor.cpp
   editor/preview/previewpanel.cpp
+  editor/preview/previewtimeline.cpp
+  editor/preview/previewtimelinedrawing.cpp
   editor/preview/previewrecord.cpp
   editor/preview/previewsession.cpp
   editor/mainwindow.cpp

@@ -106,3 +106,5 @@ somod_gui_test(preview_test preview_test.cpp)
 somod_gui_test(previewmonitor_test previewmonitor_test.cpp)
 # The preview's test actors dragged on the floor in the view (issue 15).
 somod_gui_test(actordrag_test actordrag_test.cpp)
+# Its timeline: requests, slots, variables, commands and events against the frames.
+somod_gui_test(timeline_test timeline_test.cpp)
