@@ -16,6 +16,7 @@
 #include <QMessageBox>
 #include <QSettings>
 #include <QSplitter>
+#include <QScrollArea>
 #include <QStackedWidget>
 #include <QStyle>
 #include <QToolBar>
@@ -31,6 +32,7 @@
 #include "featurelistmodel.h"
 #include "objectview.h"
 #include "previewpanel.h"
+#include "previewtimeline.h"
 #include "recovery.h"
 #include "somod/common/names.h"
 #include "somod/common/references.h"
@@ -262,6 +264,31 @@ void MainWindow::createDocks()
     addDockWidget(Qt::RightDockWidgetArea, previewDock);
     tabifyDockWidget(undoDock, previewDock);
     viewMenu_->addAction(previewDock->toggleViewAction());
+    // Its timeline: a row per request, slot, variable, the commands and events.
+    auto* timeline = new PreviewTimeline;
+    timeline->setSession(&preview_->session());
+    auto* timelineScroll = new QScrollArea;
+    timelineScroll->setObjectName("previewTimelineScroll");
+    timelineScroll->setWidgetResizable(true);
+    timelineScroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);  // it zooms and pans itself
+    timelineScroll->setWidget(timeline);
+    auto* timelineDock = new QDockWidget(tr("Timeline"), this);
+    timelineDock->setObjectName("timelineDock");
+    timelineDock->setWidget(timelineScroll);
+    // Under the lists and the view, beside the diagnostics, as wide as a timeline wants to be.
+    addDockWidget(Qt::BottomDockWidgetArea, timelineDock);
+    splitDockWidget(diagnosticsDock, timelineDock, Qt::Horizontal);
+    resizeDocks({diagnosticsDock, timelineDock}, {1, 2}, Qt::Horizontal);
+    resizeDocks({timelineDock}, {260}, Qt::Vertical);
+    viewMenu_->addAction(timelineDock->toggleViewAction());
+    connect(preview_, &PreviewPanel::changed, timeline, &PreviewTimeline::refresh);
+    connect(timeline, &PreviewTimeline::seekRequested, preview_, [this](std::int64_t frame) {
+        preview_->pause();
+        preview_->seek(frame);
+    });
+    connect(timeline, &PreviewTimeline::instructionActivated, this, [this](std::uint32_t behavior, std::uint32_t instruction) {
+        select(FeatureKind::Behavior, int(behavior), int(instruction));
+    });
     // What the runtime reports goes to the diagnostics; a breakpoint shows its instruction.
     connect(preview_, &PreviewPanel::reportsChanged, diagnostics_, [this] { diagnostics_->setReports(preview_->reports()); });
     connect(preview_, &PreviewPanel::breakpointHit, this,

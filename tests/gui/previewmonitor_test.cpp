@@ -19,6 +19,7 @@
 #include "objectview.h"
 #include "planmonitor.h"
 #include "previewpanel.h"
+#include "previewtimeline.h"
 #include "somod/runtime/actor/articulatedactor.h"
 #include "undocommands.h"
 
@@ -122,6 +123,12 @@ void PreviewMonitorTest::aBreakpointOnDoCmdPausesThePreviewThere()
     QCOMPARE(here, QStringList{"test1: open_1 (waits for a command)"});
     QVERIFY(editor->planModel()->index(doGest, 0).data(PlanModel::ThreadsRole).toStringList().isEmpty());
     QCOMPARE(editor->currentInstruction(), doCmd);
+    // The timeline under the view follows: test1's request and its pos1, to this frame.
+    auto* timeline = window_->findChild<PreviewTimeline*>("previewTimeline");
+    QVERIFY(timeline && timeline->isVisible());
+    QVERIFY2(timeline->rowLabels().contains("test1: open_1"), qPrintable(timeline->rowLabels().join(", ")));
+    QVERIFY(timeline->rowLabels().contains("slot pos1"));
+    QCOMPARE(panel->session().record().end(), paused);
     shoot("preview-breakpoint");
 
     // While paused, the gesture's hand 80 mm up: played again to the same frame, the hand follows.

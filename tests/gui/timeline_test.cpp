@@ -123,6 +123,7 @@ private slots:
     void aGestureOutOfReachIsMarkedWhereTheHandStopped();
     void readsAtThirtySecondsAndZoomedToThirtyFrames();
     void overlappingCommandsGoOnLanesOfTheirOwn();
+    void aCommandTakenOverEndsWhereItsThreadMovesOn();
 };
 
 void TimelineTest::showsTheDesksOpen1AndDraggingMovesTheFrame()
@@ -349,7 +350,7 @@ void TimelineTest::aRequestFoundUnavailableIsMarkedWhereItEnded()
     QHelpEvent help(QEvent::ToolTip, marker, desk.timeline->mapToGlobal(marker));
     QApplication::sendEvent(desk.timeline, &help);
     QTRY_VERIFY(QToolTip::isVisible());
-    QVERIFY2(QToolTip::text().contains(QString("frame %1: open_1 unavailable").arg(ended)), qPrintable(QToolTip::text()));
+    QVERIFY2(QToolTip::text().contains(QString("frame %1: test1: open_1: unavailable").arg(ended)), qPrintable(QToolTip::text()));
     guitest::screenshot(desk.timeline, "preview-timeline-unavailable");
 }
 
@@ -455,6 +456,37 @@ void TimelineTest::overlappingCommandsGoOnLanesOfTheirOwn()
     QCOMPARE(lower->index, std::size_t(1));
     QCOMPARE(desk.document->object().behaviors[desk.behavior("move_lamp")].plan.at(lower->instruction).name,
              std::string("DoCmd"));
+    // Both were sent to the desk's one pos1: its row holds both, overlapping at first.
+    const auto& positions = desk.record().positionSlots();
+    const auto pos1 = std::find_if(positions.begin(), positions.end(), [](const Record::SlotRow& s) { return s.label == "pos1"; });
+    QVERIFY(pos1 != positions.end());
+    const auto heldBy = [&](std::uint32_t user, std::int64_t frame) {
+        return std::any_of(pos1->holders.begin(), pos1->holders.end(), [&](const Record::HolderSpan& h) {
+            return h.user == user && h.from <= frame && frame < h.to;
+        });
+    };
+    QVERIFY(heldBy(0, 10) && heldBy(1, 10));
+}
+
+void TimelineTest::aCommandTakenOverEndsWhereItsThreadMovesOn()
+{
+    // The object alone opens the drawer, and three frames later closes it: close_1's command takes
+    // the drawer over from open_1's, which ends then (the runtime writes no command_end for it).
+    Preview desk("templates/desk/desk.so");
+    QVERIFY(QTest::qWaitForWindowExposed(&desk.window));
+    std::string error;
+    QVERIFY(desk.session().ask(std::nullopt, "open_1", error));
+    for (int i = 0; i < 3; ++i)
+        desk.panel->step();
+    QVERIFY2(desk.session().ask(std::nullopt, "close_1", error), error.c_str());
+    QVERIFY(desk.playUntilTheRequestsEnd());
+    const auto& commands = desk.record().commands();
+    QCOMPARE(commands.size(), std::size_t(2));
+    QCOMPARE(commands[0].command, std::string("open_1"));
+    QVERIFY(!commands[0].running);
+    QVERIFY2(commands[0].to <= commands[1].from + 2,
+             qPrintable(QString("open_1 ran %1 to %2, close_1 from %3").arg(commands[0].from).arg(commands[0].to).arg(commands[1].from)));
+    QVERIFY(commands[1].to > commands[1].from + 5);
 }
 
 QTEST_MAIN(TimelineTest)

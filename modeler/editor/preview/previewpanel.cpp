@@ -302,9 +302,7 @@ std::vector<Diagnostic> PreviewPanel::reports() const
         Diagnostic d;
         d.severity = event.error ? Severity::Error : Severity::Warning;
         d.file = document_ ? document_->fileName().toStdString() : std::string();
-        const std::string who = event.request < record.requests().size() ? record.requests()[event.request].label + ": "
-                                                                         : std::string();
-        d.message = "preview, frame " + std::to_string(event.frame) + ": " + who + event.message;
+        d.message = "preview, frame " + std::to_string(event.frame) + ": " + record.describe(event);
         if (event.behavior != PreviewRecord::none) {
             d.subject.kind = FeatureKind::Behavior;
             d.subject.index = int(event.behavior);

@@ -20,6 +20,21 @@ void extend(std::vector<S>& spans, std::int64_t f, S value, Same same)
     spans.push_back(std::move(value));
 }
 
+// User `user` at slot `slot` in frame f: its span goes on, or a new one starts.
+void hold(PreviewRecord::SlotRow& slot, std::uint32_t user, std::int64_t f)
+{
+    for (auto it = slot.holders.rbegin(); it != slot.holders.rend(); ++it)
+        if (it->user == user && it->to == f) {
+            it->to = f + 1;
+            return;
+        }
+    PreviewRecord::HolderSpan span;
+    span.from = f;
+    span.to = f + 1;
+    span.user = user;
+    slot.holders.push_back(span);
+}
+
 std::string describeReach(const runtime::TraceRecord& record, double tolerance)
 {
     char number[32];
@@ -57,6 +72,7 @@ void PreviewRecord::write(const runtime::TraceRecord& record)
         return;
     if (!record.instruction.empty()) {
         executedNow_.push_back({record.request, record.behaviorIndex, record.instructionIndex});
+        movedOnNow_.push_back(record.thread);
         if (record.instruction == "DoCmd" && !record.args.empty()) {
             CommandSpan command;
             command.from = record.frame;
@@ -71,7 +87,11 @@ void PreviewRecord::write(const runtime::TraceRecord& record)
     }
     if (record.event == "command_end") {
         endedNow_.push_back({std::string(record.command), record.thread});
-    } else if (record.event == "reach_end") {
+        return;
+    }
+    if (record.event == "request_end")
+        movedOnNow_.push_back(record.thread);
+    if (record.event == "reach_end") {
         Event event;
         event.kind = Event::Kind::Reach;
         event.frame = record.frame;
@@ -114,6 +134,8 @@ void PreviewRecord::sample(const runtime::Scene& scene)
     const std::int64_t f = scene.frame() - 1;  // the frame just played
     lastExecuted_ = std::move(executedNow_);
     executedNow_.clear();
+    const auto movedOnNow = std::move(movedOnNow_);
+    movedOnNow_.clear();
     const auto startedNow = std::move(startedNow_);
     const auto endedNow = std::move(endedNow_);
     auto eventsNow = std::move(eventsNow_);
@@ -136,6 +158,15 @@ void PreviewRecord::sample(const runtime::Scene& scene)
                 break;
             }
     }
+    // A thread waits at its DoCmd until the command is over: one that runs on (or ends) is done
+    // with it, also when another command took its parts over (which has no command_end).
+    for (const auto thread : movedOnNow) {
+        for (auto& command : commands_)
+            if (command.running && command.thread == thread && command.from < f) {
+                command.running = false;
+                command.to = f;
+            }
+    }
     for (auto& command : commands_)
         if (command.running)
             command.to = end_;
@@ -156,12 +187,11 @@ void PreviewRecord::sample(const runtime::Scene& scene)
         row.label = who + ": " + what;
         requests_.push_back(std::move(row));
     }
-    std::vector<HolderSpan> holders(slots_.size());
     for (const auto& thread : scene.threadStates()) {
         if (thread.instance != instance_)
             continue;
-        if (thread.slot < holders.size() && holders[thread.slot].user == none)
-            holders[thread.slot].user = thread.user;
+        if (thread.slot < slots_.size() && thread.user != none)
+            hold(slots_[thread.slot], thread.user, f);
         if (thread.request >= requests_.size())
             continue;
         InstructionSpan span;
@@ -178,9 +208,6 @@ void PreviewRecord::sample(const runtime::Scene& scene)
         row.status = state.status;
         row.reason = state.reason;
     }
-    for (std::size_t s = 0; s < slots_.size(); ++s)
-        if (holders[s].user != none)
-            extend(slots_[s].holders, f, holders[s], [](const HolderSpan& a, const HolderSpan& b) { return a.user == b.user; });
 
     for (std::size_t v = 0; v < variables_.size(); ++v) {
         auto& row = variables_[v];
@@ -188,15 +215,22 @@ void PreviewRecord::sample(const runtime::Scene& scene)
         if (value == row.steps.back().value)
             continue;
         if (row.steps.back().frame == f)
-            row.steps.back().value = value;
+            row.steps.back().value = value;  // changed in frame 0: it holds from there
         else
             row.steps.push_back({f, value});
-        row.low = std::min(row.low, value);
-        row.high = std::max(row.high, value);
+        const auto [low, high] = std::minmax_element(row.steps.begin(), row.steps.end(),
+                                                     [](const Step& a, const Step& b) { return a.value < b.value; });
+        row.low = low->value;
+        row.high = high->value;
     }
 
     for (auto& event : eventsNow)
         events_.push_back(std::move(event));
+}
+
+std::string PreviewRecord::describe(const Event& event) const
+{
+    return event.request < requests_.size() ? requests_[event.request].label + ": " + event.message : event.message;
 }
 
 }  // namespace somod::editor

@@ -41,7 +41,8 @@ public:
         runtime::RequestStatus status = runtime::RequestStatus::Waiting;  // at the record's end
         std::string reason;
     };
-    // A position slot and who was sent there (a user, by scene index).
+    // A position slot and who was sent there (a user, by scene index): a span per user, so spans
+    // of different users overlap when several were sent to the one slot.
     struct HolderSpan : Span {
         std::uint32_t user = none;
     };
@@ -98,6 +99,8 @@ public:
     const std::vector<VariableRow>& variables() const { return variables_; }
     const std::vector<CommandSpan>& commands() const { return commands_; }
     const std::vector<Event>& events() const { return events_; }
+    // An event in words, with the request it comes from: "test1: open_1: unavailable".
+    std::string describe(const Event& event) const;
 
     // The instructions executed in the last frame played (held already or not): what a
     // breakpoint and "step to the next instruction" look at.
@@ -125,6 +128,7 @@ private:
         std::uint32_t thread;
     };
     std::vector<Ended> endedNow_;
+    std::vector<std::uint32_t> movedOnNow_;  // threads that ran an instruction or ended
     std::vector<Event> eventsNow_;
     std::vector<Executed> executedNow_;
     std::vector<Executed> lastExecuted_;

@@ -79,17 +79,7 @@ void PreviewTimeline::layoutRows()
     for (std::size_t v = 0; v < record.variables().size(); ++v)
         add(Row::Kind::Variable, v, tr("var %1").arg(QString::fromStdString(record.variables()[v].name)), line + 8);
     // Commands that overlap in time (two users, object control) on lanes of their own.
-    std::vector<std::int64_t> laneEnds;
-    for (const auto& command : record.commands()) {
-        std::size_t lane = 0;
-        while (lane < laneEnds.size() && laneEnds[lane] > command.from)
-            ++lane;
-        if (lane == laneEnds.size())
-            laneEnds.push_back(0);
-        laneEnds[lane] = command.to;
-        commandLanes_.push_back(int(lane));
-    }
-    laneCount_ = std::max(1, int(laneEnds.size()));
+    commandLanes_ = timelineLanes(record.commands(), laneCount_);
     add(Row::Kind::Commands, 0, tr("commands"), laneCount_ * (line - 4) + 4);
     add(Row::Kind::Events, 0, tr("events"), line);
 }
@@ -326,7 +316,7 @@ QString PreviewTimeline::toolTipAt(QPoint at) const
             QStringList lines;
             for (const auto& event : record.events())
                 if (event.frame == record.events()[hit->index].frame)
-                    lines << tr("frame %1: %2").arg(event.frame).arg(QString::fromStdString(event.message));
+                    lines << tr("frame %1: %2").arg(event.frame).arg(QString::fromStdString(record.describe(event)));
             return lines.join('\n');
         }
         }

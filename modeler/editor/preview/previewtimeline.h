@@ -3,6 +3,7 @@
 #include <QString>
 #include <QStringList>
 #include <QWidget>
+#include <algorithm>
 #include <cstdint>
 #include <optional>
 #include <vector>
@@ -10,6 +11,26 @@
 namespace somod::editor {
 
 class PreviewSession;
+
+// Spans that overlap in time (commands of two users, users sent to one slot) on lanes of their
+// own: the lane of each span (in order of their starts), and how many lanes there are (at least 1).
+template <typename Spans>
+std::vector<int> timelineLanes(const Spans& spans, int& count)
+{
+    std::vector<std::int64_t> laneEnds;
+    std::vector<int> lanes;
+    for (const auto& span : spans) {
+        std::size_t lane = 0;
+        while (lane < laneEnds.size() && laneEnds[lane] > span.from)
+            ++lane;
+        if (lane == laneEnds.size())
+            laneEnds.push_back(0);
+        laneEnds[lane] = span.to;
+        lanes.push_back(int(lane));
+    }
+    count = std::max(1, int(laneEnds.size()));
+    return lanes;
+}
 
 // The preview's timeline (issue 15, docs/modeler.md "Timeline"): what the session recorded, drawn
 // against its frames. A row per request with the instructions its thread was at and how it ended,

@@ -243,10 +243,18 @@ void PreviewTimeline::paintRequest(QPainter& painter, const Row& row, bool dark)
 
 void PreviewTimeline::paintSlot(QPainter& painter, const Row& row, bool dark) const
 {
-    for (const auto& holder : session_->record().positionSlots()[row.index].holders) {
+    // Users sent to the one slot at once share its row, each on a lane of its own.
+    const auto& holders = session_->record().positionSlots()[row.index].holders;
+    int count = 1;
+    const std::vector<int> lanes = timelineLanes(holders, count);
+    for (std::size_t h = 0; h < holders.size(); ++h) {
+        const auto& holder = holders[h];
         const QString name = holder.user < std::uint32_t(actorNames_.size()) ? actorNames_[int(holder.user)]
                                                                             : tr("user %1").arg(holder.user);
-        paintSpan(painter, spanBox(row, holder.from, holder.to), actorColour(holder.user, dark), name);
+        QRect box = spanBox(row, holder.from, holder.to);
+        const int height = box.height() / count;
+        box = QRect(box.left(), box.top() + lanes[h] * height, box.width(), std::max(1, height - (count > 1 ? 1 : 0)));
+        paintSpan(painter, box, actorColour(holder.user, dark), name);
     }
 }
 
