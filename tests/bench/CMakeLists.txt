@@ -48,3 +48,11 @@ if(SOMOD_BUILD_GUI)
   target_link_libraries(bench_viewer PRIVATE somod_bench_support somod_viewer Qt6::3DLogic somod::options)
   target_compile_definitions(bench_viewer PRIVATE SOMOD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
+
+# somod's preview (issue 15): re-simulating 30 s after a hot reload or a seek back, against the same
+# frames played by a ScenarioPlayer. PreviewSession has no Qt, but it lives in the editor's library.
+if(SOMOD_BUILD_GUI)
+  add_executable(bench_preview bench_preview.cpp)
+  target_link_libraries(bench_preview PRIVATE somod_bench_support somod_editor somod::runtime somod::options)
+  target_compile_definitions(bench_preview PRIVATE SOMOD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()
