@@ -4,8 +4,10 @@
 // each asking for its next interaction in the frame after its last one ended, as a designer would
 // (ask, step, ask again), for 750 frames: the automatic door, each actor entering again and again
 // (walking through as the door opens and closes), and the desk, each actor opening and closing a
-// drawer or the door of its own (walking up, reaching with IK, following the part). Then, repetition
-// by repetition and taking turns:
+// drawer or the door of its own (walking up, reaching with IK, following the part). (--quick loads
+// the same requests into the session, found by a bare player asked while it plays: each ask of the
+// session plays it again from frame 0, 2.6 s for the desk's 69.) Then, repetition by repetition and
+// taking turns:
 // - a hot reload at frame 750: setObject with an edit (a panel sliding further, a gesture's hand
 //   lower) or its undo, in turn, which records the 750 frames again;
 // - a hot reload at frame 375: the same, then the frame shown played again to 375;
@@ -124,8 +126,14 @@ double rehearse(editor::PreviewSession& session, const Rehearsal& rehearsal)
 
 // The same requests asked of a bare player of the session's scenario, which does not play again
 // for each (quicker than rehearse() by the asks' replays, the same requests: the runtime is
-// deterministic); the scenario to frame 750 with them.
-runtime::Scenario plan(const editor::PreviewSession& session, const Rehearsal& rehearsal, double& busy)
+// deterministic); the scenario to frame 750 with them, and the player's final state.
+struct Plan {
+    runtime::Scenario scenario;
+    std::string finalState;
+    double busy = 0;
+};
+
+Plan plan(const editor::PreviewSession& session, const Rehearsal& rehearsal)
 {
     auto scenario = session.scenario();
     runtime::ScenarioPlayer player(scenario, runtime::SceneOptions{});
@@ -134,7 +142,7 @@ runtime::Scenario plan(const editor::PreviewSession& session, const Rehearsal& r
     DiagnosticSink sink(rehearsal.file.string());
     if (!player.load(sink))
         throw std::runtime_error("cannot play the preview's scenario");
-    busy = askInTurn(
+    const double busy = askInTurn(
         rehearsal, [&]() -> const runtime::ScenarioPlayer& { return player; },
         [&](std::size_t actor, const std::string& interaction) {
             std::string error;
@@ -144,7 +152,7 @@ runtime::Scenario plan(const editor::PreviewSession& session, const Rehearsal& r
         [&] { player.playOn(); });
     scenario.requests = player.scenario().requests;
     scenario.frames = frames;
-    return scenario;
+    return {std::move(scenario), player.finalState(), busy};
 }
 
 bool sameRequests(const std::vector<runtime::Scenario::Request>& a, const std::vector<runtime::Scenario::Request>& b)
@@ -227,29 +235,32 @@ public:
         if (!session_.setObject(object_, rehearsal_.file.string(), errors))
             throw std::runtime_error(rehearsal_.file.string() + " is not valid");
         session_.setActorCount(int(rehearsal_.cycles.size()));
-        double busy = 0;
-        const auto planned = plan(session_, rehearsal_, busy);
+        const auto planned = plan(session_, rehearsal_);
+        double busy = planned.busy;
         if (quick) {
             std::string error;
-            if (!session_.load(planned, error))
+            if (!session_.load(planned.scenario, error))
                 throw std::runtime_error("cannot load the rehearsal: " + error);
         } else {
             const auto start = std::chrono::steady_clock::now();
             busy = rehearse(session_, rehearsal_);
             std::printf("%s: the rehearsal took %.0f ms (each ask plays the session again to its frame)\n",
                         rehearsal_.name.c_str(), millisecondsSince(start));
-            if (!sameRequests(session_.requests(), planned.requests))
+            if (!sameRequests(session_.requests(), planned.scenario.requests))
                 throw std::runtime_error(rehearsal_.name + ": the rehearsal's requests are not the plan's");
         }
         describe(session_, rehearsal_, busy);
+        if (planned.finalState != session_.player()->finalState())
+            throw std::runtime_error(rehearsal_.name + ": the plan's player and the preview end in different states");
         // The peer plays what the session plays: the same scenario to frame 750, to the same state.
         scenario_ = session_.scenario();
         scenario_.frames = frames;
         kit_ = session_.player()->kit();
         if (playPeer(scenario_, kit_)->finalState() != session_.player()->finalState())
             throw std::runtime_error(rehearsal_.name + ": the peer and the preview end in different states");
-        std::printf("%s: the peer and the preview agree at frame %lld (final states equal)\n", rehearsal_.name.c_str(),
-                    static_cast<long long>(frames));
+        std::printf("%s: the preview, the peer and the plan's player (asked while it played) end in the same state at "
+                    "frame %lld\n",
+                    rehearsal_.name.c_str(), static_cast<long long>(frames));
     }
 
     // The cases, named "<rehearsal>/<case>".
