@@ -5,8 +5,8 @@
 // (ask, step, ask again), for 750 frames: the automatic door, each actor entering again and again
 // (walking through as the door opens and closes), and the desk, each actor opening and closing a
 // drawer or the door of its own (walking up, reaching with IK, following the part). (--quick loads
-// the same requests into the session, found by a bare player asked while it plays: each ask of the
-// session plays it again from frame 0, 2.6 s for the desk's 69.) Then, repetition by repetition and
+// the same requests into the session, found by a bare player asked while it plays; the full run
+// asks them one by one and checks they are the same.) Then, repetition by repetition and
 // taking turns:
 // - a hot reload at frame 750: setObject with an edit (a panel sliding further, a gesture's hand
 //   lower) or its undo, in turn, which records the 750 frames again;
@@ -110,8 +110,8 @@ double askInTurn(const Rehearsal& rehearsal, const std::function<const runtime::
     return double(busyFrames) / double(std::int64_t(actors) * frames);
 }
 
-// A designer's rehearsal in the session: ask, step, ask again (each ask plays the session again
-// from frame 0 to the frame it is at, the requests having changed).
+// A designer's rehearsal in the session: ask, step, ask again (each ask cuts the session's record
+// at the frame it is at, and the session plays on with the request).
 double rehearse(editor::PreviewSession& session, const Rehearsal& rehearsal)
 {
     return askInTurn(

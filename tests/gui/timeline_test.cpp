@@ -10,6 +10,7 @@
 #include <QToolTip>
 #include <QVBoxLayout>
 #include <set>
+#include <sstream>
 
 #include "document.h"
 #include "guitest.h"
@@ -95,6 +96,36 @@ struct Preview {
     }
 };
 
+// A record in words, every row and span, to compare two records.
+std::string describe(const Record& record)
+{
+    std::ostringstream out;
+    out << "end " << record.end() << "\n";
+    for (const auto& row : record.requests()) {
+        out << row.label << " " << runtime::toString(row.status) << ":";
+        for (const auto& span : row.spans)
+            out << " " << span.name << "[" << span.from << "," << span.to << ")";
+        out << "\n";
+    }
+    for (const auto& slot : record.positionSlots()) {
+        out << slot.label << ":";
+        for (const auto& holder : slot.holders)
+            out << " " << holder.user << "[" << holder.from << "," << holder.to << ")";
+        out << "\n";
+    }
+    for (const auto& variable : record.variables()) {
+        out << variable.name << " " << variable.low << ".." << variable.high << ":";
+        for (const auto& step : variable.steps)
+            out << " " << step.frame << "=" << step.value;
+        out << "\n";
+    }
+    for (const auto& command : record.commands())
+        out << command.command << "[" << command.from << "," << command.to << ")" << (command.running ? " running" : "") << "\n";
+    for (const auto& event : record.events())
+        out << event.frame << " " << record.describe(event) << "\n";
+    return out.str();
+}
+
 // The mouse wheel turned by `notches` over `at`, with Ctrl (zoom) or Shift (pan).
 void turnWheel(QWidget* widget, QPoint at, int notches, Qt::KeyboardModifiers modifiers)
 {
@@ -124,6 +155,7 @@ private slots:
     void readsAtThirtySecondsAndZoomedToThirtyFrames();
     void overlappingCommandsGoOnLanesOfTheirOwn();
     void aCommandTakenOverEndsWhereItsThreadMovesOn();
+    void aRequestAskedAfterGoingBackKeepsTheRecordAsAReplayWouldMakeIt();
 };
 
 void TimelineTest::showsTheDesksOpen1AndDraggingMovesTheFrame()
@@ -487,6 +519,28 @@ void TimelineTest::aCommandTakenOverEndsWhereItsThreadMovesOn()
     QVERIFY2(commands[0].to <= commands[1].from + 2,
              qPrintable(QString("open_1 ran %1 to %2, close_1 from %3").arg(commands[0].from).arg(commands[0].to).arg(commands[1].from)));
     QVERIFY(commands[1].to > commands[1].from + 5);
+}
+
+void TimelineTest::aRequestAskedAfterGoingBackKeepsTheRecordAsAReplayWouldMakeIt()
+{
+    // Two actors at the automatic door; back to frame 20 and a third request there: the record is
+    // cut at frame 20 and goes on with it, which must be what recording from frame 0 makes.
+    Preview door("templates/autodoor/autodoor.so");
+    QVERIFY(QTest::qWaitForWindowExposed(&door.window));
+    door.panel->findChild<QSpinBox*>("previewActors")->setValue(2);
+    door.ask(0, "enter");
+    QVERIFY(door.playUntilTheRequestsEnd());
+    QVERIFY(door.record().end() > 40);
+    door.session().seek(20);
+    door.ask(1, "enter");
+    QCOMPARE(door.record().end(), 20);
+    QVERIFY(door.playUntilTheRequestsEnd());
+    const std::string kept = describe(door.record());
+    // The same object again: the session records it anew from frame 0 to the same frame.
+    std::vector<Diagnostic> errors;
+    QVERIFY(door.session().setObject(door.document->object(), door.document->fileName().toStdString(), errors));
+    QCOMPARE(describe(door.record()), kept);
+    QVERIFY2(kept.find("test2: enter done") != std::string::npos, kept.c_str());
 }
 
 QTEST_MAIN(TimelineTest)

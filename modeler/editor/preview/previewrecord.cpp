@@ -20,6 +20,25 @@ void extend(std::vector<S>& spans, std::int64_t f, S value, Same same)
     spans.push_back(std::move(value));
 }
 
+// A variable's range: its lowest and highest step.
+void setRange(PreviewRecord::VariableRow& row)
+{
+    const auto [low, high] = std::minmax_element(row.steps.begin(), row.steps.end(), [](const auto& a, const auto& b) {
+        return a.value < b.value;
+    });
+    row.low = low->value;
+    row.high = high->value;
+}
+
+// Spans cut at frame `end`: those from it on gone, those across it ending there.
+template <typename S>
+void cut(std::vector<S>& spans, std::int64_t end)
+{
+    std::erase_if(spans, [end](const S& span) { return span.from >= end; });
+    for (auto& span : spans)
+        span.to = std::min(span.to, end);
+}
+
 // User `user` at slot `slot` in frame f: its span goes on, or a new one starts.
 void hold(PreviewRecord::SlotRow& slot, std::uint32_t user, std::int64_t f)
 {
@@ -64,6 +83,34 @@ void PreviewRecord::begin(const runtime::Scene& scene, std::uint32_t instance, s
         const double value = object.variables[v];
         variables_.push_back({model.variables[v].name, {{0, value}}, value, value});
     }
+}
+
+void PreviewRecord::truncate(const runtime::Scene& scene)
+{
+    const std::int64_t end = scene.frame();
+    if (end >= end_)
+        return;
+    end_ = end;
+    if (requests_.size() > scene.requestCount())
+        requests_.resize(scene.requestCount());
+    for (auto& row : requests_) {
+        cut(row.spans, end);
+        row.status = scene.requestState(row.request).status;
+        row.reason = scene.requestState(row.request).reason;
+    }
+    for (auto& slot : slots_)
+        cut(slot.holders, end);
+    for (auto& row : variables_) {
+        std::erase_if(row.steps, [end](const Step& step) { return step.frame >= end && step.frame > 0; });
+        setRange(row);
+    }
+    std::erase_if(commands_, [end](const CommandSpan& command) { return command.from >= end; });
+    for (auto& command : commands_)
+        if (command.to > end) {
+            command.to = end;
+            command.running = true;  // it ends after the frame now
+        }
+    std::erase_if(events_, [end](const Event& event) { return event.frame >= end; });
 }
 
 void PreviewRecord::write(const runtime::TraceRecord& record)
@@ -218,10 +265,7 @@ void PreviewRecord::sample(const runtime::Scene& scene)
             row.steps.back().value = value;  // changed in frame 0: it holds from there
         else
             row.steps.push_back({f, value});
-        const auto [low, high] = std::minmax_element(row.steps.begin(), row.steps.end(),
-                                                     [](const Step& a, const Step& b) { return a.value < b.value; });
-        row.low = low->value;
-        row.high = high->value;
+        setRange(row);
     }
 
     for (auto& event : eventsNow)

@@ -89,6 +89,9 @@ public:
                double reachToleranceMm);
     // After each step of the scene: records the frame just played unless it is held already.
     void sample(const runtime::Scene& scene);
+    // Forgets the frames from `scene`'s frame on (a request asked there: what came after did not
+    // have it); the requests' rows as the scene has them now.
+    void truncate(const runtime::Scene& scene);
     // TraceSink: the instructions and events of the frame being played.
     void write(const runtime::TraceRecord& record) override;
 

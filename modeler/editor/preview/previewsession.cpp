@@ -58,11 +58,11 @@ bool PreviewSession::ask(std::optional<std::size_t> actor, const std::string& in
     request.interaction = interaction;
     if (!player_->addRequest(request, error))
         return false;
-    // What was recorded after this frame did not have the request: recorded again to here.
-    const auto now = frame();
-    request.frame = now;
+    // The player goes on with the request (as one of the scenario's at this frame would be made);
+    // what was recorded after this frame did not have it.
+    request.frame = frame();
     requests_.push_back(request);
-    replay(now, now);
+    record_->truncate(player_->scene());
     return true;
 }
 
