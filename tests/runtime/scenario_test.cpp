@@ -566,8 +566,56 @@ TEST(SceneThreads, SayWhichInstructionEachThreadIsAtAndWhatItWaitsFor)
     EXPECT_EQ(model.behaviors[state.behavior].name, "eject_floppy");
     EXPECT_EQ(model.behaviors[state.behavior].plan[state.instruction].name, "UserGoTo");
     EXPECT_EQ(state.waitingFor, "its user");
+    // Ann, sent to the position the UserGoTo names.
+    EXPECT_EQ(state.user, 0u);
+    EXPECT_EQ(state.root, state.behavior);
+    ASSERT_LT(state.slot, model.positions.size());
+    EXPECT_EQ(model.positions[state.slot].name, model.behaviors[state.behavior].plan[state.instruction].args.at(0).text);
     player->play();
     EXPECT_TRUE(player->scene().threadStates().empty());
+}
+
+// Trace records carry, for a program that links the runtime, the request, instance, behavior and
+// instruction they come from: each executed instruction is the one its plan has at that index.
+TEST(SceneThreads, TraceRecordsSayWhichRequestAndInstructionTheyComeFrom)
+{
+    struct Indexed final : TraceSink {
+        const Scene* scene = nullptr;
+        int instructions = 0, checked = 0, reaches = 0;
+        void write(const TraceRecord& record) override
+        {
+            if (record.instruction.empty()) {
+                if (record.event == "reach_end") {
+                    ++reaches;
+                    EXPECT_NE(record.request, ~0u);
+                    EXPECT_NE(record.instructionIndex, ~0u);
+                }
+                if (record.event == "request_end") {
+                    EXPECT_NE(record.request, ~0u);
+                }
+                return;
+            }
+            ++instructions;
+            ASSERT_LT(record.instance, scene->instanceCount());
+            const auto& model = scene->instance(record.instance).definition().model();
+            ASSERT_LT(record.behaviorIndex, model.behaviors.size());
+            const auto& behavior = model.behaviors[record.behaviorIndex];
+            EXPECT_EQ(behavior.name, record.behavior);
+            ASSERT_LT(record.instructionIndex, behavior.plan.size());
+            EXPECT_EQ(behavior.plan[record.instructionIndex].name, record.instruction);
+            EXPECT_EQ(behavior.plan[record.instructionIndex].location.line, record.line);
+            checked += record.request != ~0u;  // the scenario's requests, not object control
+        }
+    } sink;
+    SceneOptions options;
+    options.trace = &sink;
+    const auto player = load("computer_floppy", options);
+    ASSERT_TRUE(player);
+    sink.scene = &player->scene();
+    player->play();
+    EXPECT_GT(sink.instructions, 20);
+    EXPECT_GT(sink.checked, 20);
+    EXPECT_GE(sink.reaches, 4);
 }
 
 }  // namespace
