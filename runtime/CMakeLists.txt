@@ -19,6 +19,7 @@ add_library(somod::runtime ALIAS somod_runtime)
 target_sources(somod_runtime PRIVATE
   src/actor/humanoid.cpp
   src/actor/ik.cpp
+  src/actor/lookaction.cpp
   src/actor/pushaction.cpp
   src/actor/sitaction.cpp
   src/actor/keyframe.cpp

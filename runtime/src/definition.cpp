@@ -6,6 +6,7 @@
 #include "somod/common/numbers.h"
 #include "somod/common/planblocks.h"
 #include "somod/common/validator.h"
+#include "somod/formats/fileio.h"
 
 namespace somod::runtime {
 Definition::Definition(SmartObject object, std::string fileName)
@@ -24,6 +25,24 @@ std::shared_ptr<const Definition> Definition::compile(SmartObject object, const 
     definition->compileCommands();
     definition->compilePlans();
     definition->compileAvailability();
+    return definition;
+}
+
+std::shared_ptr<const Definition> Definition::load(const std::filesystem::path& file,
+                                                   std::vector<Diagnostic>& diagnostics, bool* readable)
+{
+    auto read = readSmartObject(file);
+    for (auto& diagnostic : read.diagnostics)
+        diagnostics.push_back(std::move(diagnostic));
+    if (readable)
+        *readable = read.ok();
+    if (!read.ok())
+        return nullptr;
+    std::vector<Diagnostic> validation;
+    auto definition = compile(std::move(*read.object), file.string(), validation);
+    for (auto& diagnostic : validation)
+        if (diagnostic.severity == Severity::Error)
+            diagnostics.push_back(std::move(diagnostic));
     return definition;
 }
 

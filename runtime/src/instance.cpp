@@ -25,6 +25,14 @@ Instance::Instance(std::string name, std::shared_ptr<const Definition> definitio
     stamps_.assign(model.parts.size(), 0);
 }
 
+void Instance::moveTo(const Vector& position, double yaw)
+{
+    position_ = position;
+    yaw_ = yaw;
+    frame_ = placement(position, yaw);
+    ++generation_;
+}
+
 std::uint32_t Instance::startCommand(std::uint32_t group, std::uint32_t owner)
 {
     return start(group, owner, none, nullptr);

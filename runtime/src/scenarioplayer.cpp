@@ -3,7 +3,6 @@
 #include <nlohmann/json.hpp>
 
 #include "somod/common/resourcefolder.h"
-#include "somod/formats/fileio.h"
 #include "somod/runtime/actor/articulatedactor.h"
 #include "somod/runtime/kinematicactor.h"
 #include "somod/runtime/scenario.h"
@@ -62,19 +61,16 @@ bool ScenarioPlayer::load(DiagnosticSink& sink)
         const auto path = (object.file.is_absolute() ? object.file : folder / object.file).lexically_normal();
         auto& definition = loaded[path];
         if (!definition) {
-            auto read = readSmartObject(path);
-            for (auto& diagnostic : read.diagnostics)
+            std::vector<Diagnostic> diagnostics;
+            bool readable = false;
+            definition = Definition::load(path, diagnostics, &readable);
+            for (auto& diagnostic : diagnostics)
                 sink.add(std::move(diagnostic));
-            if (!read.ok()) {
+            if (!readable) {
                 sink.error(object.location, "cannot load object '" + object.name + "' from " + path.string());
                 ok = false;
                 continue;
             }
-            std::vector<Diagnostic> diagnostics;
-            definition = Definition::compile(std::move(*read.object), path.string(), diagnostics);
-            for (auto& diagnostic : diagnostics)
-                if (diagnostic.severity == Severity::Error)
-                    sink.add(std::move(diagnostic));
             if (!definition) {
                 sink.error(object.location, "object '" + object.name + "' (" + path.string() +
                                                 ") is not valid; it is refused");

@@ -14,6 +14,8 @@ inline void prefetch(const void* address)
     __builtin_prefetch(address);
 }
 
+constexpr double pi = 3.14159265358979323846;
+
 }  // namespace
 
 std::string_view toString(RequestStatus status)
@@ -50,7 +52,7 @@ std::uint32_t Scene::place(std::shared_ptr<const Definition> definition, std::st
                            double yawDegrees)
 {
     const auto index = static_cast<std::uint32_t>(instances_.size());
-    const double yaw = yawDegrees * 3.14159265358979323846 / 180.0;
+    const double yaw = yawDegrees * pi / 180.0;
     const auto& control = definition->objectControl();
     instances_.emplace_back(std::move(name), std::move(definition), position, yaw);
     isAnimating_.push_back(0);
@@ -97,14 +99,54 @@ std::optional<std::uint32_t> Scene::request(std::uint32_t instance, std::string_
     return static_cast<std::uint32_t>(requests_.size() - 1);
 }
 
-std::uint32_t Scene::walk(std::uint32_t user, const Vector& target)
+std::uint32_t Scene::walk(std::uint32_t user, const Vector& target, std::optional<double> yawDegrees)
 {
     RequestState state;
     state.user = user;
     state.walkTo = target;
+    if (yawDegrees)
+        state.walkYaw = *yawDegrees * pi / 180.0;
     requests_.push_back(state);
     waiting_.push_back(static_cast<std::uint32_t>(requests_.size() - 1));
     return static_cast<std::uint32_t>(requests_.size() - 1);
+}
+
+bool Scene::stopWalk(std::uint32_t user)
+{
+    bool found = false;
+    const auto stop = [this, &found](std::uint32_t id) {
+        auto& state = requests_[id];
+        state.status = RequestStatus::Stopped;
+        state.reason = "the walk was stopped";
+        state.ended = frame_;
+        found = true;
+    };
+    std::erase_if(waiting_, [&](std::uint32_t id) {
+        const auto& state = requests_[id];
+        if (!state.walkTo || state.user != user)
+            return false;
+        stop(id);
+        return true;
+    });
+    if (userRequest_[user] != none && userWalks_[user]) {
+        // Sent where it stands, the user stops there (and is no longer busy).
+        auto& walker = *users_[user];
+        walker.goTo({walker.position(), walker.yaw(), false}, *this);
+        stop(userRequest_[user]);
+        userRequest_[user] = none;
+        userWalks_[user] = 0;
+    }
+    return found;
+}
+
+void Scene::moveInstance(std::uint32_t instance, const Vector& position, double yawDegrees)
+{
+    instances_.at(instance).moveTo(position, yawDegrees * pi / 180.0);
+}
+
+void Scene::placeUser(std::uint32_t user, const Vector& position, double yawDegrees)
+{
+    users_.at(user)->setPose(position, yawDegrees * pi / 180.0);
 }
 
 bool Scene::idle() const
@@ -175,7 +217,7 @@ void Scene::startRequests()
             userWalks_[user] = state.walkTo ? 1 : 0;
         }
         if (state.walkTo) {
-            users_[user]->goTo({*state.walkTo, 0, false}, *this);
+            users_[user]->goTo({*state.walkTo, state.walkYaw.value_or(0), state.walkYaw.has_value()}, *this);
             continue;
         }
         const auto& instance = instances_[state.instance];

@@ -415,7 +415,7 @@ TEST(ScenarioTrace, PythonFuncRunsOnlyWhenTrusted)
         std::vector<std::string> calls;
         SceneOptions options;
         options.trustPython = true;
-        options.python = [&](std::string_view call) {
+        options.python = [&](std::uint32_t, std::string_view call) {
             calls.emplace_back(call);
             return true;
         };

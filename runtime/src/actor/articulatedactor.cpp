@@ -22,6 +22,19 @@ Eigen::Isometry3d targetOf(const World& world, const GestureTask& task)
     return frame;
 }
 
+// A clip as a keyframe the body plays, or nullopt with a warning saying why not.
+std::optional<actor::KeyframeMotion> keyframeOf(const bvh::Clip& clip, const actor::ActorModel& model,
+                                                const std::filesystem::path& file, std::vector<Diagnostic>& diagnostics)
+{
+    const auto difference = actor::skeletonDifference(clip, model.clip);
+    auto motion = difference ? std::nullopt : actor::KeyframeMotion::make(clip, model.body);
+    if (!motion)
+        diagnostics.push_back({Severity::Warning, file.string(), {},
+                               "this clip cannot be played as a keyframe: " +
+                                   (difference ? *difference : std::string("it has no frames"))});
+    return motion;
+}
+
 }  // namespace
 
 std::shared_ptr<const ActorKit> ActorKit::load(const std::filesystem::path& folder, std::vector<Diagnostic>& diagnostics)
@@ -48,28 +61,23 @@ std::shared_ptr<const ActorKit> ActorKit::load(const std::filesystem::path& fold
     std::sort(clips.begin(), clips.end());
     for (const auto& file : clips) {
         // The mapping's own clip is loaded already; the others are read here.
-        bvh::ReadResult read;
-        const bvh::Clip* clip = &kit->model->clip;
-        if (file.filename() != kit->model->mapping.bvh) {
-            read = bvh::read(file);
-            if (!read.ok()) {
-                for (auto& diagnostic : read.diagnostics)
-                    diagnostics.push_back(std::move(diagnostic));
-                continue;
-            }
-            clip = &*read.clip;
-        }
-        const auto difference = actor::skeletonDifference(*clip, kit->model->clip);
-        auto motion = difference ? std::nullopt : actor::KeyframeMotion::make(*clip, kit->model->body);
-        if (!motion) {
-            diagnostics.push_back({Severity::Warning, file.string(), {},
-                                   "this clip cannot be played as a keyframe: " +
-                                       (difference ? *difference : std::string("it has no frames"))});
-            continue;
-        }
-        kit->keyframes.emplace(file.stem().string(), std::move(*motion));
+        auto motion = file.filename() == kit->model->mapping.bvh ? keyframeOf(kit->model->clip, *kit->model, file, diagnostics)
+                                                                 : kit->readKeyframe(file, diagnostics);
+        if (motion)
+            kit->keyframes.emplace(file.stem().string(), std::move(*motion));
     }
     return kit;
+}
+
+std::optional<actor::KeyframeMotion> ActorKit::readKeyframe(const std::filesystem::path& file,
+                                                            std::vector<Diagnostic>& diagnostics) const
+{
+    auto read = bvh::read(file);
+    for (auto& diagnostic : read.diagnostics)
+        diagnostics.push_back(std::move(diagnostic));
+    if (!read.ok())
+        return std::nullopt;
+    return keyframeOf(*read.clip, *model, file, diagnostics);
 }
 
 ArticulatedActor::ArticulatedActor(std::string name, const Vector& position, double yaw,
@@ -77,7 +85,8 @@ ArticulatedActor::ArticulatedActor(std::string name, const Vector& position, dou
     : SmartObjUser(std::move(name)), kit_(std::move(kit)), options_(options), position_(position), yaw_(yaw),
       push_(kit_->model->body.skeleton, kit_->model->body.roles),
       sit_(kit_->model->body.skeleton, kit_->model->body.roles),
-      legs_{actor::IkSolver(kit_->model->body.skeleton), actor::IkSolver(kit_->model->body.skeleton)}
+      legs_{actor::IkSolver(kit_->model->body.skeleton), actor::IkSolver(kit_->model->body.skeleton)},
+      look_(kit_->model->body.skeleton, kit_->model->body.roles)
 {
     const auto& body = kit_->model->body;
     for (std::size_t side = 0; side < 2; ++side) {
@@ -153,7 +162,40 @@ void ArticulatedActor::stopKeyframe()
     if (!keyframe_)
         return;
     keyframe_ = nullptr;
+    freePlay_ = false;
     startBlend();
+}
+
+void ArticulatedActor::play(const actor::KeyframeMotion& clip)
+{
+    stopGesture();
+    standUp();
+    startBlend();
+    keyframe_ = &clip;
+    keyTime_ = 0;
+    keySpeed_ = 1;
+    keyDone_ = false;
+    freePlay_ = true;
+}
+
+void ArticulatedActor::stopPlaying()
+{
+    if (freePlay_)
+        stopKeyframe();
+}
+
+void ArticulatedActor::lookAt(std::optional<Eigen::Vector3d> point)
+{
+    if (!point && look_.point())
+        startBlend();  // the head goes back to the body's own way smoothly
+    look_.look(point);
+    gaze_.reset();
+}
+
+// The look a script asked for, going on from where the head was turned to the frame before.
+void ArticulatedActor::applyLook()
+{
+    gaze_ = look_.step(pose_, gaze_);
 }
 
 void ArticulatedActor::goTo(const Target& target, World&)
@@ -166,6 +208,8 @@ void ArticulatedActor::goTo(const Target& target, World&)
     busy_ = true;
     const Vector travel = target.position - position_;
     if (travel.norm() < 1e-6) {
+        if (activity_ == Activity::Walking)
+            startBlend();  // stopped on its way: from the stride to standing
         arrive();
         return;
     }
@@ -235,6 +279,7 @@ void ArticulatedActor::startGesture(World& world)
         standUp();
         startBlend();
         keyframe_ = kit_->keyframe(g.handShape);
+        freePlay_ = false;
         keyTime_ = 0;
         keySpeed_ = g.parameter > 0 ? g.parameter : 1;
         keyDone_ = false;
@@ -265,7 +310,7 @@ void ArticulatedActor::startGesture(World& world)
         blend_ = 0;
     }
     push_.start(pose_, handSide_, targetOf(world, task));
-    push_.look(world.gestureTarget(task).translation());
+    push_.look(useLook_ ? std::optional<Eigen::Vector3d>(world.gestureTarget(task).translation()) : std::nullopt);
     gesturing_ = true;
     following_ = false;
     reached_ = false;
@@ -327,6 +372,10 @@ void ArticulatedActor::pose(World& world, double seconds)
             if (push_.phase() != actor::PushPhase::Reaching)
                 actor::shapeHand(body, *shape_, handSide_, 1, pose_.angles);
         }
+        if (!useLook_)
+            applyLook();
+        else
+            gaze_.reset();
         if (ended && !reached_) {
             reached_ = true;
             const Gesture& g = world.gesture(gesture_.instance, gesture_.gesture);
@@ -361,12 +410,16 @@ void ArticulatedActor::pose(World& world, double seconds)
     pose_.angles = angles;
     if (keyframe_ && !keyDone_ && !(keyTime_ < keyframe_->duration())) {
         keyDone_ = true;
-        endReach(world, handFrame(gesture_.hand == Hand::Left ? 0 : 1), {});
+        if (freePlay_)
+            stopKeyframe();
+        else
+            endReach(world, handFrame(gesture_.hand == Hand::Left ? 0 : 1), {});
     }
     if (activity_ == Activity::Walking && blend_ == 0)
         plantFeet();
     else
         planted_ = {};
+    applyLook();
 }
 
 void ArticulatedActor::plantFeet()

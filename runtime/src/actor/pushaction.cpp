@@ -27,22 +27,9 @@ Eigen::Quaterniond rotationOf(const Eigen::Isometry3d& frame)
 
 PushAction::PushAction(const Skeleton& skeleton, const HumanoidRoles& roles, PushOptions options)
     : skeleton_(&skeleton), roles_(roles), options_(options), solver_(skeleton),
-      legSolvers_{IkSolver(skeleton), IkSolver(skeleton)}, lookSolver_(skeleton)
+      legSolvers_{IkSolver(skeleton), IkSolver(skeleton)}, look_(skeleton, roles, options.lookDegreesPerFrame)
 {
     solver_.options() = options_.ik;
-    if (roles_.head >= 0 && roles_.neck >= 0 && skeleton.isAncestor(roles_.neck, roles_.head)) {
-        IkTask gaze;
-        gaze.kind = TaskKind::Direction;
-        gaze.joint = roles_.head;
-        gaze.localAxis = Eigen::Vector3d::UnitZ();
-        gaze.required = true;  // served fully each frame, as far as the neck turns
-        std::vector<int> dofs = skeleton.chainDofs(roles_.neck, roles_.head);
-        if (!dofs.empty()) {
-            lookSolver_.configure(std::move(dofs), {gaze});
-            lookSolver_.options().maxIterations = 10;
-            lookReady_ = true;
-        }
-    }
 }
 
 Eigen::Isometry3d PushAction::handNow(const Pose& pose)
@@ -203,7 +190,7 @@ bool PushAction::step(Pose& pose, const Eigen::Isometry3d& target)
             lastSolve_.angleError = std::max(lastSolve_.angleError, feet.angleError);
             lastSolve_.converged = lastSolve_.converged && feet.converged;
         }
-    solveLook(pose);
+    look_.step(pose);
     hand_ = solver_.effector(handTask_);  // the solve ended with the frames of its result
     if (phase_ == PushPhase::Reaching && frame_ >= frames_) {
         reachError_.millimetres = (hand_.translation() - p1_).norm();
@@ -253,31 +240,6 @@ void PushAction::bendKnees(Pose& pose) const
                 angle = -bend;
         }
     }
-}
-
-void PushAction::solveLook(Pose& pose)
-{
-    if (!look_ || !lookReady_)
-        return;
-    std::vector<Eigen::Isometry3d>& world = world_;
-    skeleton_->forward(pose.root, pose.angles, world);
-    const Eigen::Vector3d eye = world[at(roles_.head)].translation();
-    const Eigen::Vector3d towards = *look_ - eye;
-    if (towards.norm() < 1e-6)
-        return;
-    // The head turns towards the point at a bounded rate (a glance, not a snap), and is
-    // solved there fully each frame, as far as the neck's limits allow.
-    const Eigen::Vector3d facing = (world[at(roles_.head)].linear() * Eigen::Vector3d::UnitZ()).normalized();
-    Eigen::Vector3d goal = towards.normalized();
-    const double step = options_.lookDegreesPerFrame * pi / 180;
-    const double angle = std::acos(std::clamp(facing.dot(goal), -1.0, 1.0));
-    if (angle > step) {
-        const Eigen::Vector3d axis = facing.cross(goal);
-        if (axis.norm() > 1e-9)
-            goal = Eigen::AngleAxisd(step, axis.normalized()) * facing;
-    }
-    lookSolver_.task(0).worldAxis = goal;
-    lookSolver_.solve(pose);
 }
 
 }  // namespace somod::runtime::actor

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <filesystem>
 #include <memory>
 #include <optional>
 #include <span>
@@ -71,6 +72,11 @@ public:
     // Compiles a valid object; returns null and the validator's diagnostics otherwise.
     static std::shared_ptr<const Definition> compile(SmartObject object, const std::string& fileName,
                                                      std::vector<Diagnostic>& diagnostics);
+    // Reads a smart object file and compiles it: `diagnostics` gets the reader's diagnostics and
+    // the validator's errors (its warnings are the modeler's business). Null when the file cannot
+    // be read (then `readable`, when given, is false) or the object is not valid.
+    static std::shared_ptr<const Definition> load(const std::filesystem::path& file,
+                                                  std::vector<Diagnostic>& diagnostics, bool* readable = nullptr);
 
     const SmartObject& model() const { return model_; }
     const NameTable& names() const { return names_; }

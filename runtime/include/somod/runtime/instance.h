@@ -38,6 +38,9 @@ public:
     const Affine& frame() const { return frame_; }
     const Vector& position() const { return position_; }
     double yaw() const { return yaw_; }
+    // Puts the instance elsewhere (aglib's vosetpos): its parts, positions and gestures go with
+    // it; a part in a user's hand stays there.
+    void moveTo(const Vector& position, double yaw);
 
     std::vector<double> variables;
     std::vector<Position> positions;           // object coordinates

@@ -44,6 +44,13 @@ public:
     // Where a hand is now (at rest beside the body, or on its gesture's target).
     Vector hand(Hand hand, const World& world) const;
     bool following() const { return following_; }
+    bool walking() const { return activity_ == Activity::Walking; }
+    // How fast it walks (mm per second) and turns in place (radians per second), from the next
+    // frame on (aglib's vhwalkspeed).
+    double speed() const { return speed_; }
+    double turnRate() const { return options_.turnRate; }
+    void setSpeed(double mmPerSecond) { speed_ = options_.speed = mmPerSecond; }
+    void setTurnRate(double radiansPerSecond) { options_.turnRate = radiansPerSecond; }
 
 private:
     void setPose(const Vector& position, double yaw) override;

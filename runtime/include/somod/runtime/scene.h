@@ -35,6 +35,7 @@ struct RequestState {
     std::uint32_t instance = none;  // none for a walk
     std::uint32_t behavior = none;
     std::optional<Vector> walkTo;
+    std::optional<double> walkYaw;  // radians: the direction to face at the end of a walk, if any
     std::int64_t started = -1;
     std::int64_t ended = -1;
     bool ended_() const { return status != RequestStatus::Waiting && status != RequestStatus::Running; }
@@ -50,9 +51,10 @@ struct SceneOptions {
     // request: "gesture 'G' out of reach by N mm". (DirectUser's tolerance is as much.)
     double reachToleranceMm = 50;
     // PythonFunc runs only when the file is trusted and the application gives an
-    // interpreter; otherwise it is skipped and reported.
+    // interpreter; otherwise it is skipped and reported. The interpreter is given the instance
+    // whose plan calls and the call's text; false fails the request.
     bool trustPython = false;
-    std::function<bool(std::string_view call)> python;
+    std::function<bool(std::uint32_t instance, std::string_view call)> python;
     TraceSink* trace = nullptr;
 };
 
@@ -76,8 +78,19 @@ public:
     // requests. Returns the request, or an error message when the behavior is not one to ask for.
     std::optional<std::uint32_t> request(std::uint32_t instance, std::string_view behavior,
                                          std::optional<std::uint32_t> user, std::string& error);
-    // Asks a user to walk to a world position (like ACE's vhwalk).
-    std::uint32_t walk(std::uint32_t user, const Vector& target);
+    // Asks a user to walk to a world position (like ACE's vhwalk), turning there to face
+    // `yawDegrees` when given.
+    std::uint32_t walk(std::uint32_t user, const Vector& target, std::optional<double> yawDegrees = std::nullopt);
+    // Stops a user's walks: the one it is on ends where the user is now, those waiting are
+    // dropped; each ends as stopped. Returns whether there was one (aglib's vhstop 'walk').
+    bool stopWalk(std::uint32_t user);
+
+    // Puts an instance or a user elsewhere at once (aglib's vosetpos). A user on a walk or in
+    // an interaction goes on from there.
+    void moveInstance(std::uint32_t instance, const Vector& position, double yawDegrees);
+    void placeUser(std::uint32_t user, const Vector& position, double yawDegrees);
+    // The request a user performs now (a walk or an interaction), or none.
+    std::uint32_t runningRequest(std::uint32_t user) const { return userRequest_[user]; }
 
     // Runs one frame: start the object control behaviors and the requests due, run the plan
     // threads (runThreads, the scheduler), animate the objects, move the users, end the

@@ -17,6 +17,7 @@
 #include "somod/runtime/actor/bvhskeleton.h"
 #include "somod/runtime/actor/ik.h"
 #include "somod/runtime/actor/keyframe.h"
+#include "somod/runtime/actor/lookaction.h"
 #include "somod/runtime/actor/pushaction.h"
 #include "somod/runtime/actor/resources.h"
 #include "somod/runtime/actor/sitaction.h"
@@ -45,6 +46,10 @@ struct ActorKit {
     // resources/actors/walkfwd.mapping.json, the other clips of actors/, and the hands/ and
     // actions/ folders of `folder`.
     static std::shared_ptr<const ActorKit> load(const std::filesystem::path& folder, std::vector<Diagnostic>& diagnostics);
+    // A BVH file recorded on this body's skeleton, as a clip it plays (aglib's vhloadkf); nullopt,
+    // with the reader's diagnostics or a warning saying why, when it is not one.
+    std::optional<actor::KeyframeMotion> readKeyframe(const std::filesystem::path& file,
+                                                      std::vector<Diagnostic>& diagnostics) const;
 };
 
 struct ArticulatedActorOptions {
@@ -88,6 +93,24 @@ public:
     bool playingKeyframe() const { return keyframe_ != nullptr; }
     double keyframeTime() const { return keyTime_; }
 
+    // What a script asks of the actor beside its interactions (aglib, docs/aglib.md):
+    // Walking and turning speeds (mm and radians per second), from the next frame on.
+    double speed() const { return options_.speed; }
+    double turnRate() const { return options_.turnRate; }
+    void setSpeed(double mmPerSecond) { options_.speed = mmPerSecond; }
+    void setTurnRate(double radiansPerSecond) { options_.turnRate = radiansPerSecond; }
+    // Whether a gesture's head turns to what the hand works on (on by default).
+    void useLook(bool on) { useLook_ = on; }
+    // Looks at a point (world) while it stands, walks or plays a clip, until nullopt; a gesture
+    // looks at its own target instead, unless useLook(false).
+    void lookAt(std::optional<Eigen::Vector3d> point);
+    const std::optional<Eigen::Vector3d>& lookingAt() const { return look_.point(); }
+    // Plays a clip in place, apart from any plan (the clip must outlive the playing); a walk or a
+    // gesture ends it, as does its end, after which the actor stands again.
+    void play(const actor::KeyframeMotion& clip);
+    const actor::KeyframeMotion* playing() const { return freePlay_ ? keyframe_ : nullptr; }
+    void stopPlaying();
+
 private:
     enum class Activity : std::uint8_t { Idle, TurnToPath, Walking, TurnToTarget, Reaching };
     static constexpr std::size_t samples = 24;
@@ -130,6 +153,7 @@ private:
     double keyTime_ = 0;
     double keySpeed_ = 1;
     bool keyDone_ = false;
+    bool freePlay_ = false;  // played by play(), not by a gesture
     void stopKeyframe();
     // Sitting.
     actor::SitAction sit_;
@@ -147,6 +171,11 @@ private:
     Eigen::VectorXd blendAngles_;
     double blend_ = 0;  // the weight of the blended-from posture, down to 0
     double blendSeconds_ = 0.3;  // how long the current blend takes
+    // The look a script asked for, and where the head was turned to in the last frame it looked.
+    actor::LookAction look_;
+    std::optional<Eigen::Vector3d> gaze_;
+    bool useLook_ = true;
+    void applyLook();
 };
 
 }  // namespace somod::runtime

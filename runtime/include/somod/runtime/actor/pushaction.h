@@ -16,6 +16,7 @@
 #include <Eigen/Geometry>
 
 #include "somod/runtime/actor/ik.h"
+#include "somod/runtime/actor/lookaction.h"
 #include "somod/runtime/actor/skeleton.h"
 
 namespace somod::runtime::actor {
@@ -64,10 +65,9 @@ public:
     double restingHandHeight(const Pose& pose, int hand) const;
 
     // Look: the head and neck turn towards `point` (world) after each step; nullopt stops.
-    void look(std::optional<Eigen::Vector3d> point) { look_ = point; }
+    void look(std::optional<Eigen::Vector3d> point) { look_.look(point); }
 
 private:
-    void solveLook(Pose& pose);
     void bendKnees(Pose& pose) const;
     double legReach(const Pose& pose);
     Eigen::Isometry3d handNow(const Pose& pose);
@@ -77,7 +77,7 @@ private:
     PushOptions options_;
     IkSolver solver_;                     // the hand and the column
     std::array<IkSolver, 2> legSolvers_;  // each foot held in knee flexion
-    IkSolver lookSolver_;
+    LookAction look_;
     PushPhase phase_ = PushPhase::Idle;
     bool kneeFlexion_ = false;
     int handSide_ = 1;
@@ -94,8 +94,6 @@ private:
     Eigen::Isometry3d hand_ = Eigen::Isometry3d::Identity();
     ReachError reachError_;
     IkResult lastSolve_;
-    std::optional<Eigen::Vector3d> look_;
-    bool lookReady_ = false;
     std::vector<Eigen::Isometry3d> world_;
     Eigen::VectorXd previous_;  // the angles one frame back
 };
