@@ -1,6 +1,9 @@
 # The simulation library (no Qt): compiled definitions, instances, plan threads, users.
 add_library(somod_runtime
   src/actor/kinematicactor.cpp
+  src/agactors.cpp
+  src/agsmartobjects.cpp
+  src/agworld.cpp
   src/definition.cpp
   src/directinteraction.cpp
   src/directuser.cpp

@@ -67,6 +67,7 @@ endif()
 
 # The runtime's instructions, scheduler, animation and users, one point at a time.
 somod_test(runtime_unit_tests unit
+  runtime/agworld_test.cpp
   runtime/directinteraction_test.cpp
   runtime/interpreter_test.cpp
   runtime/motion_test.cpp
