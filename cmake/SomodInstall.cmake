@@ -5,6 +5,8 @@ include(CMakePackageConfigHelpers)
 
 set(SOMOD_DATA_DIR ${CMAKE_INSTALL_DATADIR}/somod)
 set(SOMOD_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/somod)
+# The Python module aglib, where Debian's python3 looks (under the prefix /usr, or on PYTHONPATH).
+set(SOMOD_PYTHON_DIR lib/python3/dist-packages)
 
 # somod_stage_data(SOURCE DESTINATION [EXCLUDE NAME...]): the files of SOURCE go to
 # share/somod/DESTINATION, in the install and in the build tree (copied when CMake runs, and

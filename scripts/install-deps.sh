@@ -4,7 +4,7 @@
 #   scripts/install-deps.sh [run|test]         installs a set (default: test)
 #   scripts/install-deps.sh --list [run|test]  prints a set, one package a line, installs nothing
 #
-# run:  what building the programs (somod, sotool) and the libraries needs, and running somod
+# run:  what building the programs (somod, sotool, aglib) and the libraries needs, and running somod
 #       without a display; scripts/run-example.sh installs this set.
 # test: run, and what the tests, the benchmarks' peers, the sanitizers and the fuzzers need;
 #       scripts/test-all.sh (CI) installs this set.
@@ -15,6 +15,7 @@ run_packages=(
   build-essential cmake ninja-build ccache         # tool chain
   libeigen3-dev nlohmann-json3-dev                 # libraries of common/ and formats/
   libcli11-dev                                     # sotool's command line
+  pybind11-dev python3-dev                         # aglib, the Python module, which sotool embeds (Python.h, libpython)
   libassimp-dev zlib1g-dev                         # geometry files and the actor's BVH motion; Assimp's
                                                    # CMake package links libz.so, which it does not pull in
   libcoin-dev                                      # Open Inventor part files (.iv) through Coin3D; no Qt (SoQt is apart)
@@ -30,6 +31,7 @@ test_packages=(
   liborocos-kdl-dev                                # the peer of bench_ik (KDL's LMA and NR_JL chain solvers)
   libsimdjson-dev                                  # a peer of bench_formats (the JSON parser picked for speed)
   python3 python3-jsonschema apt                   # the JSON files against the schema; the package check (apt-cache)
+  python3-pytest                                   # the aglib tests (tests/python)
   desktop-file-utils shared-mime-info              # the .desktop file validated, the MIME types read by Qt
   librsvg2-2 libcairo2                             # the icon's PNGs checked against its SVG
 )

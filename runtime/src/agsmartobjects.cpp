@@ -186,6 +186,8 @@ void AgWorld::wait(int so)
             refuse(function, "'" + name(so) + "' still has interactions running after " + std::to_string(frames) +
                                  " frames; sowait gave up waiting",
                    AgError::Kind::Runtime);
+        if (options_.poll && frames % 25 == 24)
+            options_.poll();
         step();
     }
 }

@@ -46,8 +46,11 @@ void AgWorld::update(std::int64_t frames)
 {
     if (frames < 0)
         refuse("update", "n must be 0 or more, not " + std::to_string(frames));
-    for (std::int64_t i = 0; i < frames; ++i)
+    for (std::int64_t i = 0; i < frames; ++i) {
+        if (options_.poll && i % 25 == 24)
+            options_.poll();
         step();
+    }
 }
 
 // One frame: avoidance first (it holds walkers before they move), then the scene.

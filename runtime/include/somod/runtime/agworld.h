@@ -52,6 +52,9 @@ struct AgWorldOptions {
     // Runs a PythonFunc's call for smart object `so`; false fails its request. Without it,
     // PythonFunc is skipped and reported, trusted or not.
     std::function<bool(int so, std::string_view call)> python;
+    // Called every 25 frames of a long call (update, sowait); it may throw to cut the call short
+    // (Python's Ctrl-C).
+    std::function<void()> poll;
     TraceSink* trace = nullptr;
 };
 
