@@ -2,6 +2,7 @@
 
 #include <functional>
 #include <string>
+#include <vector>
 
 namespace CLI {
 class App;
@@ -18,6 +19,9 @@ struct Command {
     // "play needs a scenario file", "play takes one scenario file" (empty when there is no most).
     std::string needs;
     std::string takes;
+    // For a command whose words after its first argument are not sotool's but its own (script:
+    // the script's, options too): they are put here, unparsed.
+    std::vector<std::string>* trailing = nullptr;
 };
 
 // The commands, one file each (commandNAME.cpp), in the order `sotool --help` lists them.
@@ -26,6 +30,7 @@ Command convertCommand(CLI::App& sotool);
 Command infoCommand(CLI::App& sotool);
 Command interactionsCommand(CLI::App& sotool);
 Command playCommand(CLI::App& sotool);
+Command scriptCommand(CLI::App& sotool);
 Command meshStatsCommand(CLI::App& sotool);
 Command helpCommand(CLI::App& sotool);
 

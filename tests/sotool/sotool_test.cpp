@@ -36,7 +36,8 @@ protected:
     }
 };
 
-const std::vector<std::string> commands = {"validate", "convert", "info", "interactions", "play", "mesh-stats"};
+const std::vector<std::string> commands = {"validate", "convert", "info", "interactions", "play", "script",
+                                           "mesh-stats"};
 
 TEST_F(Sotool, ValidateAcceptsTheTemplatesWithTheirWarnings)
 {
@@ -155,7 +156,8 @@ TEST_F(Sotool, FramesZeroIsRefusedWithAMessage)
 TEST_F(Sotool, AnUnknownOptionIsNamedWithTheCommandsHelp)
 {
     for (const auto& command : commands) {
-        const auto result = run(command + " desk.so --bogus");
+        // After a script's file the words are the script's own (cmdline()), options too.
+        const auto result = run(command + (command == "script" ? " --bogus desk.so" : " desk.so --bogus"));
         EXPECT_EQ(result.exit, 2) << command;
         EXPECT_EQ(result.out, "") << command;
         EXPECT_EQ(result.err, "sotool: " + command + ": unknown option '--bogus'\n(sotool " + command +
