@@ -1,4 +1,4 @@
-# cmake -DBUILD= -DSOURCE= -DGENERATOR= -DCOMPILER= -DVERSION= -DLIBDIR= -DGUI= -P installandembed.cmake
+# cmake -DBUILD= -DSOURCE= -DGENERATOR= -DCOMPILER= -DVERSION= -DLIBDIR= -DGUI= -DPYTHON= -P installandembed.cmake
 # Fails (FATAL_ERROR) with what went wrong, and keeps its folder then; prints each step. Its
 # folder is a new one under $TMPDIR (or /tmp), outside the source and build trees, so that
 # anything the example's build takes from them shows.
@@ -70,11 +70,33 @@ run("installed sotool play" COMMAND ${prefix}/bin/sotool play ${WORK}/door.json 
 if(NOT played MATCHES "\"status\": *\"done\"")
   message(FATAL_ERROR "the installed sotool did not play the door to its end:\n${played}")
 endif()
+
+# aglib (issue 16): plain python3 imports the installed module, which finds the templates and the
+# actor in the prefix; the installed sotool runs the same script with the module built in.
+file(GLOB module ${prefix}/lib/python3/dist-packages/aglib*.so)
+if(NOT module)
+  message(FATAL_ERROR "the install has no lib/python3/dist-packages/aglib*.so")
+endif()
+file(WRITE ${WORK}/door.py
+  "from aglib import *\nbob = vhnew('bob', '', -2000, 300, 1, 0)\ndoor = sonew('door', 'autodoor/autodoor.so')\n"
+  "sointeract(door, bob, 'enter')\nsowait(door)\nprint('entered at', lastframe(), vogetpos(bob)[:2])\n")
+set(python_path PYTHONPATH=${prefix}/lib/python3/dist-packages)
+run("import aglib from the install" COMMAND ${PYTHON} ${WORK}/door.py ENVIRONMENT ${python_path} OUTPUT imported)
+if(NOT imported MATCHES "^entered at [0-9]+ \\[")
+  message(FATAL_ERROR "python3 with the installed aglib did not go through the door:\n${imported}")
+endif()
+run("installed sotool script" COMMAND ${prefix}/bin/sotool script ${WORK}/door.py OUTPUT scripted)
+if(NOT scripted STREQUAL imported)
+  message(FATAL_ERROR "sotool script printed\n${scripted}\nand python3 with the module\n${imported}")
+endif()
+
 file(RENAME ${prefix}/share/somod/actors ${WORK}/actors-moved)
 run("installed sotool play without the prefix's actors" COMMAND ${prefix}/bin/sotool play ${WORK}/door.json
     EXPECT_FAILURE TRUE OUTPUT refused)
+run("the installed aglib without the prefix's actors" COMMAND ${PYTHON} ${WORK}/door.py ENVIRONMENT ${python_path}
+    EXPECT_FAILURE TRUE OUTPUT python_refused)
 file(RENAME ${WORK}/actors-moved ${prefix}/share/somod/actors)
-message(STATUS "without share/somod/actors: ${refused}")
+message(STATUS "without share/somod/actors: ${refused}${python_refused}")
 
 # examples/embed, copied out of the source tree, against the prefix alone.
 file(COPY ${SOURCE}/examples/embed DESTINATION ${WORK})
