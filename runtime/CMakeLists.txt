@@ -1,6 +1,9 @@
 # The simulation library (no Qt): compiled definitions, instances, plan threads, users.
 add_library(somod_runtime
   src/actor/kinematicactor.cpp
+  src/agactors.cpp
+  src/agsmartobjects.cpp
+  src/agworld.cpp
   src/definition.cpp
   src/directinteraction.cpp
   src/directuser.cpp
@@ -19,6 +22,7 @@ add_library(somod::runtime ALIAS somod_runtime)
 target_sources(somod_runtime PRIVATE
   src/actor/humanoid.cpp
   src/actor/ik.cpp
+  src/actor/lookaction.cpp
   src/actor/pushaction.cpp
   src/actor/sitaction.cpp
   src/actor/keyframe.cpp
@@ -30,7 +34,9 @@ target_link_libraries(somod_runtime PUBLIC somod::formats Eigen3::Eigen
 somod_install_library(somod_runtime runtime somodTargets)
 somod_install_headers()
 
+# aglib, the Python binding, which sotool embeds.
 if(SOMOD_BUILD_SOTOOL)
+  add_subdirectory(python)
   add_subdirectory(sotool)
 endif()
 if(SOMOD_BUILD_GUI)

@@ -46,6 +46,7 @@ somod_test(runtime_tests unit
 
 if(SOMOD_BUILD_SOTOOL)
   add_subdirectory(sotool)
+  add_subdirectory(python)
 endif()
 if(SOMOD_BUILD_GUI)
   add_subdirectory(gui)
@@ -67,6 +68,7 @@ endif()
 
 # The runtime's instructions, scheduler, animation and users, one point at a time.
 somod_test(runtime_unit_tests unit
+  runtime/agworld_test.cpp
   runtime/directinteraction_test.cpp
   runtime/interpreter_test.cpp
   runtime/motion_test.cpp
