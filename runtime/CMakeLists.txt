@@ -2,6 +2,10 @@
 add_library(somod_runtime
   src/actor/kinematicactor.cpp
   src/agactors.cpp
+  src/agcall.cpp
+  src/agdialog.cpp
+  src/agknown.cpp
+  src/agwords.cpp
   src/agsmartobjects.cpp
   src/agworld.cpp
   src/definition.cpp

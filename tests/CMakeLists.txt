@@ -127,3 +127,8 @@ somod_test(actor_ik_tests unit
 
 # The installed package: a program of another project builds against it and runs (issue 12).
 add_subdirectory(install)
+
+# The natural-language shell (issue 16): AgDialog on the templates.
+somod_test(agdialog_tests unit
+  runtime/agdialog_test.cpp
+  LIBS somod::runtime)
