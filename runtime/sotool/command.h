@@ -31,6 +31,7 @@ Command infoCommand(CLI::App& sotool);
 Command interactionsCommand(CLI::App& sotool);
 Command playCommand(CLI::App& sotool);
 Command scriptCommand(CLI::App& sotool);
+Command shellCommand(CLI::App& sotool);
 Command meshStatsCommand(CLI::App& sotool);
 Command helpCommand(CLI::App& sotool);
 

@@ -1,45 +1,21 @@
 // sotool script: an aglib script run headless by the Python interpreter built into sotool, with
 // aglib built in too (docs/aglib.md).
-#include "aglib.h"  // first: pybind11 before the standard containers (pybind.h)
+#include "embeddedpython.h"  // first: pybind11 before the standard containers (pybind.h)
 
 #include <filesystem>
-#include <iostream>
 
 #include "cli.h"
 #include "cli11.h"
 #include "command.h"
 
-PYBIND11_EMBEDDED_MODULE(aglib, module)
-{
-    somod::python::defineAglib(module);
-}
-
 namespace somod::cli {
 namespace {
-
-namespace py = pybind11;
 
 struct ScriptOptions {
     std::string file;
     std::vector<std::string> args;
     bool trust = false;
 };
-
-// The exit status a SystemExit asks for: its code, 0 for None; any other value is printed, as
-// Python prints it, and gives 1.
-int exitStatus(const py::error_already_set& exit)
-{
-    const py::object code = exit.value().attr("code");
-    if (code.is_none())
-        return success;
-    if (PyLong_Check(code.ptr())) {
-        int overflow = 0;
-        const long status = PyLong_AsLongAndOverflow(code.ptr(), &overflow);
-        return overflow != 0 ? failure : static_cast<int>(status);
-    }
-    py::print(code, py::arg("file") = py::module_::import("sys").attr("stderr"));
-    return failure;
-}
 
 // Runs the script as __main__, with sys.argv = [FILE.py, ARGS...] and its folder first on sys.path,
 // as python3 FILE.py ARGS... would.
@@ -48,38 +24,10 @@ int runScript(const ScriptOptions& options)
     std::error_code error;
     if (!std::filesystem::is_regular_file(options.file, error))
         return usageError("script", "script: cannot read " + options.file + ": there is no such file");
-    const auto folder = std::filesystem::absolute(options.file, error).parent_path();
-    py::scoped_interpreter interpreter;
-    int status = success;
-    try {
-        const auto sys = py::module_::import("sys");
-        py::list argv;
-        argv.append(options.file);
-        for (const auto& arg : options.args)
-            argv.append(arg);
-        sys.attr("argv") = argv;
-        sys.attr("path").attr("insert")(0, folder.string());
-        runtime::AgWorldOptions world;
-        world.args = options.args;
-        world.scriptFolder = folder;
-        world.trustPython = options.trust;
-        python::configureWorld(std::move(world));
-        py::object globals = py::module_::import("__main__").attr("__dict__");
-        py::eval_file(options.file, globals);
-    } catch (py::error_already_set& raised) {
-        if (raised.matches(PyExc_SystemExit)) {
-            status = exitStatus(raised);
-        } else {
-            raised.restore();
-            PyErr_Print();  // the traceback, on sys.stderr
-            status = failure;
-        }
-    }
-    if (const auto* world = python::existingWorld())
-        for (const auto& note : world->scene().notes())
-            std::cerr << "sotool: " << note << '\n';
-    python::releaseWorld();
-    return status;
+    return runPython({options.file, options.args, options.trust}, [&](pybind11::object& globals) {
+        pybind11::eval_file(options.file, globals);
+        return success;
+    });
 }
 
 }  // namespace

@@ -62,6 +62,7 @@ int main(int argc, char** argv)
         interactionsCommand(sotool),
         playCommand(sotool),
         scriptCommand(sotool),
+        shellCommand(sotool),
         meshStatsCommand(sotool),
         helpCommand(sotool),
     };

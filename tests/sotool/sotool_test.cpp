@@ -37,7 +37,7 @@ protected:
 };
 
 const std::vector<std::string> commands = {"validate", "convert", "info", "interactions", "play", "script",
-                                           "mesh-stats"};
+                                           "shell", "mesh-stats"};
 
 TEST_F(Sotool, ValidateAcceptsTheTemplatesWithTheirWarnings)
 {
