@@ -53,13 +53,16 @@ void AgWorld::update(std::int64_t frames)
     }
 }
 
-// One frame: avoidance first (it holds walkers before they move), then the scene.
+// One frame: avoidance first (it holds walkers before they move), then the scene, then whoever
+// shows it.
 void AgWorld::step()
 {
     if (avoidance_.on)
         avoidCollisions();
     scene_->step();
     std::erase_if(open_, [this](std::uint32_t request) { return scene_->requestState(request).ended_(); });
+    if (options_.onFrame)
+        options_.onFrame();
 }
 
 std::int64_t AgWorld::lastFrame() const

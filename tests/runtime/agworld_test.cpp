@@ -276,6 +276,28 @@ TEST(AgWorld, SowaitGivesUpAfterItsLimit)
               "vosetpos: vo 0 is in an interaction; it can be moved once that has ended");
 }
 
+// soview draws each frame there, and stops a script by throwing from it.
+TEST(AgWorld, OnFrameFollowsEveryFramePlayedAndMayCutACallShort)
+{
+    auto options = inObjects();
+    std::vector<std::int64_t> frames;
+    AgWorld* shown = nullptr;
+    options.onFrame = [&] {
+        frames.push_back(shown->lastFrame());
+        if (frames.size() == 30)
+            throw std::runtime_error("stopped");
+    };
+    AgWorld world(options);
+    shown = &world;
+    const int bob = world.newActor("bob", "SOLID");
+    world.update(3);
+    EXPECT_EQ(frames, (std::vector<std::int64_t>{1, 2, 3}));
+    world.walk(bob, 5000, 0);
+    EXPECT_THROW(world.update(100), std::runtime_error);
+    EXPECT_EQ(world.lastFrame(), 30);
+    EXPECT_TRUE(world.walking(bob));
+}
+
 TEST(AgWorld, APythonFuncTellsWhichObjectCalled)
 {
     auto options = inObjects();

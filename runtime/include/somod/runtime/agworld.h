@@ -55,6 +55,10 @@ struct AgWorldOptions {
     // Called every 25 frames of a long call (update, sowait); it may throw to cut the call short
     // (Python's Ctrl-C).
     std::function<void()> poll;
+    // Called after every frame played (update, sowait and the other calls that play frames), the
+    // world consistent: a viewer draws the frame there and keeps its window going. It may throw to
+    // cut the call short, as poll may.
+    std::function<void()> onFrame;
     TraceSink* trace = nullptr;
 };
 
