@@ -11,6 +11,16 @@ QVector3D OrbitCamera::eye() const
     return target + distance * QVector3D(std::cos(p) * std::sin(y), std::sin(p), std::cos(p) * std::cos(y));
 }
 
+void OrbitCamera::lookFrom(const QVector3D& from, const QVector3D& at)
+{
+    const QVector3D offset = from - at;
+    target = at;
+    distance = std::max(offset.length(), 1.f);
+    pitch = qRadiansToDegrees(std::asin(std::clamp(offset.y() / distance, -1.f, 1.f)));
+    if (offset.x() != 0 || offset.z() != 0)
+        yaw = qRadiansToDegrees(std::atan2(offset.x(), offset.z()));
+}
+
 QVector3D OrbitCamera::up() const
 {
     // Straight down or up, the screen's top is towards -z turned by the yaw.

@@ -34,6 +34,8 @@ struct OrbitCamera {
     // Closer (factor < 1) or farther.
     void zoom(float factor);
     void setStandard(Standard view);
+    // Looks from `eye` at `target` (aglib's setcamera).
+    void lookFrom(const QVector3D& eye, const QVector3D& target);
     // Keeps the direction, moves the target and distance so that `bounds` fills the view.
     void frame(const Bounds& bounds);
 

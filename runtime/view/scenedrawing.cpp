@@ -35,21 +35,29 @@ void SceneDrawing::clear()
 void SceneDrawing::rebuild(const runtime::Scene& scene)
 {
     clear();
-    for (std::size_t i = 0; drawObjects_ && i < scene.instanceCount(); ++i) {
-        const auto& instance = scene.instance(std::uint32_t(i));
-        const auto& model = instance.definition().model();
-        auto drawn = std::make_unique<ObjectScene>(root_, geometry_, false);
-        drawn->rebuild(model, QString::fromStdString(instance.definition().fileName()));
-        for (const auto& warning : drawn->warnings())
-            warnings_ << QString("%1: %2").arg(QString::fromStdString(instance.name()), warning);
-        objects_.push_back(std::move(drawn));
-        rest_.push_back(partWorlds(model));
-    }
     update(scene);
+}
+
+void SceneDrawing::addInstance(const runtime::Scene& scene, std::size_t i)
+{
+    const auto& instance = scene.instance(std::uint32_t(i));
+    const auto& model = instance.definition().model();
+    auto drawn = std::make_unique<ObjectScene>(root_, geometry_, false);
+    drawn->rebuild(model, QString::fromStdString(instance.definition().fileName()));
+    for (const auto& warning : drawn->warnings())
+        warnings_ << QString("%1: %2").arg(QString::fromStdString(instance.name()), warning);
+    objects_.push_back(std::move(drawn));
+    rest_.push_back(partWorlds(model));
 }
 
 void SceneDrawing::update(const runtime::Scene& scene)
 {
+    if (objects_.size() > scene.instanceCount()) {  // not this scene's instances: another scene's drawing
+        objects_.resize(scene.instanceCount());
+        rest_.resize(scene.instanceCount());
+    }
+    while (drawObjects_ && objects_.size() < scene.instanceCount())
+        addInstance(scene, objects_.size());
     for (std::size_t i = 0; i < objects_.size(); ++i)
         objects_[i]->placeParts(partWorldsNow(scene, i, rest_[i]));
     if (actors_.size() > scene.userCount())

@@ -32,7 +32,8 @@ public:
 
     // Everything again; parts' geometry files are relative to their definition's file.
     void rebuild(const runtime::Scene& scene);
-    // Parts and actors to where they are now; actors added since the last call are drawn too.
+    // Parts and actors to where they are now; instances and actors added since the last call
+    // (a script's sonew and vhnew) are drawn too.
     void update(const runtime::Scene& scene);
     // Nothing drawn.
     void clear();
@@ -56,6 +57,8 @@ public:
     const QStringList& warnings() const { return warnings_; }
 
 private:
+    void addInstance(const runtime::Scene& scene, std::size_t instance);
+
     Qt3DCore::QEntity* root_;
     PartGeometry& geometry_;
     bool drawObjects_;

@@ -49,17 +49,17 @@ ViewWindow::ViewWindow()
     camera_ = window_->camera();
     createFrameGraph();
 
-    makeLinesEntity(floorGrid(4000, 100), root_);
-    makeLinesEntity(axes(600), root_);
+    floor_ = makeLinesEntity(floorGrid(4000, 100), root_);
+    axes_ = makeLinesEntity(axes(600), root_);
     // A light from the camera and one from above, so that no face is black.
     auto* lights = new Qt3DCore::QEntity(root_);
     headLight_ = new Qt3DRender::QDirectionalLight(lights);
     headLight_->setIntensity(0.8f);
-    auto* skyLight = new Qt3DRender::QDirectionalLight(lights);
-    skyLight->setWorldDirection({0.3f, -1, -0.2f});
-    skyLight->setIntensity(0.45f);
+    skyLight_ = new Qt3DRender::QDirectionalLight(lights);
+    setLight(1, std::nullopt);
+    skyLight_->setIntensity(0.45f);
     lights->addComponent(headLight_);
-    lights->addComponent(skyLight);
+    lights->addComponent(skyLight_);
     window_->setRootEntity(root_);
 }
 
@@ -103,7 +103,41 @@ void ViewWindow::applyCamera(OrbitCamera& camera)
     stale_ = true;
     // The head light comes from over the viewer's shoulder.
     const QVector3D forward = (camera.target - camera.eye()).normalized();
-    headLight_->setWorldDirection((forward + QVector3D(0, -0.4f, 0)).normalized());
+    if (!headLightFixed_)
+        headLight_->setWorldDirection((forward + QVector3D(0, -0.4f, 0)).normalized());
+}
+
+void ViewWindow::showFloor(bool on)
+{
+    floor_->setEnabled(on);
+}
+
+void ViewWindow::showAxes(bool on)
+{
+    axes_->setEnabled(on);
+}
+
+bool ViewWindow::floorShown() const
+{
+    return floor_->isEnabled();
+}
+
+bool ViewWindow::axesShown() const
+{
+    return axes_->isEnabled();
+}
+
+void ViewWindow::setLight(int id, const std::optional<Light>& light)
+{
+    auto* lamp = id == 0 ? headLight_ : skyLight_;
+    lamp->setColor(light ? light->color : QColor(Qt::white));
+    if (id == 0)
+        headLightFixed_ = light.has_value();  // else applyCamera points it again
+    if (light)
+        lamp->setWorldDirection(light->direction.normalized());
+    else if (id == 1)
+        lamp->setWorldDirection({0.3f, -1, -0.2f});
+    stale_ = true;
 }
 
 QImage ViewWindow::capture(int timeoutMs)

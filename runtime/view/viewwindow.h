@@ -1,8 +1,12 @@
 #pragma once
 
+#include <QColor>
 #include <QImage>
 #include <QList>
 #include <QRect>
+#include <QVector3D>
+#include <array>
+#include <optional>
 
 class QAction;
 class QKeyEvent;
@@ -48,6 +52,18 @@ public:
 
     // Sets Qt3D's camera and the head light from `camera`, whose viewport becomes the window's.
     void applyCamera(OrbitCamera& camera);
+    // The floor grid and the axes shown or not (aglib's viewfloor and viewaxis).
+    void showFloor(bool on);
+    void showAxes(bool on);
+    bool floorShown() const;
+    bool axesShown() const;
+    // Light 0 (the head light) or 1 (the one from above) given a direction and a colour, fixed
+    // from then on (aglib's setlight); none: as it was made (the head light follows the camera).
+    struct Light {
+        QVector3D direction;
+        QColor color;
+    };
+    void setLight(int id, const std::optional<Light>& light);
     // The next frame as rendered; null after `timeoutMs`. A frame asked for just after the scene
     // or the camera changed (markChanged) waits one more frame, so that it shows the change.
     QImage capture(int timeoutMs = 5000);
@@ -63,6 +79,10 @@ private:
     Qt3DCore::QEntity* root_ = nullptr;
     Qt3DRender::QCamera* camera_ = nullptr;
     Qt3DRender::QDirectionalLight* headLight_ = nullptr;
+    Qt3DRender::QDirectionalLight* skyLight_ = nullptr;
+    bool headLightFixed_ = false;
+    Qt3DCore::QEntity* floor_ = nullptr;
+    Qt3DCore::QEntity* axes_ = nullptr;
     Qt3DRender::QLayer* overlay_ = nullptr;
     Qt3DRender::QClearBuffers* overlayClear_ = nullptr;
     Qt3DRender::QRenderCapture* capture_ = nullptr;
