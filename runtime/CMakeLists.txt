@@ -34,9 +34,11 @@ target_link_libraries(somod_runtime PUBLIC somod::formats Eigen3::Eigen
 somod_install_library(somod_runtime runtime somodTargets)
 somod_install_headers()
 
-# aglib, the Python binding, which sotool embeds.
-if(SOMOD_BUILD_SOTOOL)
+# aglib, the Python binding, which sotool and soview embed.
+if(SOMOD_BUILD_SOTOOL OR SOMOD_BUILD_GUI)
   add_subdirectory(python)
+endif()
+if(SOMOD_BUILD_SOTOOL)
   add_subdirectory(sotool)
 endif()
 if(SOMOD_BUILD_GUI)

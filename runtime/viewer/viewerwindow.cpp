@@ -24,6 +24,9 @@
 #include "directhand.h"
 #include "interactionpanel.h"
 #include "partgeometry.h"
+#include "pythonconsole.h"
+#include "pythonsession.h"
+#include "somod/runtime/agworld.h"
 #include "scenedrawing.h"
 #include "somod/formats/fileio.h"
 #include "somod/runtime/scenario.h"
@@ -65,6 +68,8 @@ ViewerWindow::ViewerWindow(QWidget* parent) : QMainWindow(parent), geometry_(vie
 ViewerWindow::~ViewerWindow()
 {
     view_->window()->removeEventFilter(this);
+    world_ = nullptr;
+    python_.reset();  // its world before the drawing of it
 }
 
 void ViewerWindow::createToolBar()
@@ -162,6 +167,7 @@ void ViewerWindow::createToolBar()
     hand->setObjectName("virtualHand");
     hand->setShortcut(Qt::Key_H);
     connect(hand, &QAction::triggered, this, [this] { setDirectHand(!handOn_); });
+    createConsole(file, viewMenu);
 }
 
 void ViewerWindow::createPanel()
@@ -201,7 +207,7 @@ void ViewerWindow::createPanel()
     resizeDocks({dock, interactionDock}, {380, 240}, Qt::Horizontal);
     connect(interaction_, &InteractionPanel::directHandToggled, this, &ViewerWindow::setDirectHand);
     connect(interaction_, &InteractionPanel::objectChosen, this, [this] {
-        if (player_)
+        if (shownScene())
             updatePanel();
     });
     connect(interaction_, &InteractionPanel::distancesChanged, this, [this] {
@@ -226,6 +232,7 @@ bool ViewerWindow::open(const std::vector<std::filesystem::path>& files, std::ve
     interaction_->setDirectHand(false);
     hand_.reset();  // its user was the old scene's
     player_ = std::move(player);
+    leaveWorld();
     requests_->clear();
     variables_->clear();
     drawing_->rebuild(player_->scene());
@@ -246,14 +253,15 @@ void ViewerWindow::rebuildFollowList()
 {
     followBox_->clear();
     followBox_->addItem("free");
-    for (std::size_t u = 0; u < player_->scene().userCount(); ++u)
-        followBox_->addItem(QString("follow %1").arg(QString::fromStdString(player_->scene().user(std::uint32_t(u)).name())));
+    const auto& scene = *shownScene();
+    for (std::size_t u = 0; u < scene.userCount(); ++u)
+        followBox_->addItem(QString("follow %1").arg(QString::fromStdString(scene.user(std::uint32_t(u)).name())));
     followed_ = -1;
 }
 
 void ViewerWindow::play()
 {
-    if (!player_) {
+    if (!shownScene()) {
         pause();  // the button stays up
         return;
     }
@@ -280,7 +288,7 @@ bool ViewerWindow::playing() const
 void ViewerWindow::setSpeed(double factor)
 {
     speed_ = factor;
-    const double fps = player_ ? 1 / player_->scene().secondsPerFrame() : 25;
+    const double fps = shownScene() ? 1 / shownScene()->secondsPerFrame() : 25;
     timer_->setInterval(int(std::lround(1000 / (fps * factor))));
     for (int i = 0; i < speedBox_->count(); ++i)
         if (speedBox_->itemData(i).toDouble() == factor) {
@@ -291,6 +299,10 @@ void ViewerWindow::setSpeed(double factor)
 
 void ViewerWindow::stepFrame()
 {
+    if (world_) {
+        stepWorld();
+        return;
+    }
     if (!player_)
         return;
     QElapsedTimer timer;
@@ -317,9 +329,11 @@ void ViewerWindow::playHeadless(std::int64_t frames)
 
 void ViewerWindow::showFrame()
 {
-    if (!player_)
+    if (!shownScene())
         return;
-    const auto& scene = player_->scene();
+    const auto& scene = *shownScene();
+    if (world_)
+        showWorldView();
     QElapsedTimer timer;
     timer.start();
     drawing_->update(scene);
@@ -332,17 +346,18 @@ void ViewerWindow::showFrame()
     frameLabel_->setText(QString("frame %1  (%2 s)%3")
                              .arg(scene.frame())
                              .arg(double(scene.frame()) * scene.secondsPerFrame(), 0, 'f', 2)
-                             .arg(player_->finished() ? "  finished" : ""));
+                             .arg(player_ && player_->finished() ? "  finished" : ""));
     updatePanel();
     updateThreads();
     showHands();
-    interaction_->refresh(*player_);
+    if (player_)
+        interaction_->refresh(*player_);
     emit frameShown(scene.frame());
 }
 
 void ViewerWindow::updatePanel()
 {
-    const auto& scene = player_->scene();
+    const auto& scene = *shownScene();
     while (requests_->topLevelItemCount() < int(scene.requestCount()))
         new QTreeWidgetItem(requests_);
     for (std::uint32_t r = 0; r < scene.requestCount(); ++r) {
@@ -449,7 +464,7 @@ bool ViewerWindow::handEvent(QEvent* event)
 
 void ViewerWindow::updateThreads()
 {
-    const auto& scene = player_->scene();
+    const auto& scene = *shownScene();
     const auto states = scene.threadStates();
     while (threads_->topLevelItemCount() > int(states.size()))
         delete threads_->topLevelItem(threads_->topLevelItemCount() - 1);
@@ -538,7 +553,7 @@ bool ViewerWindow::walkTo(std::size_t actor, const QVector3D& floor)
 bool ViewerWindow::saveScenario(const QString& path, QString& error)
 {
     if (!player_) {
-        error = "nothing is open";
+        error = world_ ? "a Python world is not a scenario: save the script instead" : "nothing is open";
         return false;
     }
     // It ends where the window is now: requests still running stay running in the replay.
@@ -572,7 +587,7 @@ std::optional<QVector3D> ViewerWindow::floorPoint(const QPointF& pixel) const
 
 void ViewerWindow::click(const QPointF& pixel)
 {
-    if (!player_)
+    if (!shownScene())
         return;
     const auto armed = interaction_->armed();
     if (armed != InteractionPanel::FloorClick::None) {

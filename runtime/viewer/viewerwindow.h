@@ -1,10 +1,12 @@
 #pragma once
 
+#include <QElapsedTimer>
 #include <QMainWindow>
 #include <QStringList>
 #include <filesystem>
 #include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "cameradrag.h"
@@ -13,6 +15,9 @@
 
 class QAction;
 class QComboBox;
+class QDockWidget;
+class QEventLoop;
+class QMenu;
 class QLabel;
 class QTimer;
 class QTreeWidget;
@@ -22,8 +27,11 @@ namespace Qt3DCore {
 class QEntity;
 }
 namespace somod::runtime {
+class AgWorld;
+struct AgView;
 class ScenarioPlayer;
-}
+class Scene;
+}  // namespace somod::runtime
 
 namespace somod::view {
 class PartGeometry;
@@ -35,6 +43,8 @@ namespace somod::viewer {
 
 class DirectHand;
 class InteractionPanel;
+class PythonConsole;
+class PythonSession;
 
 // soview's window (docs/soview.md; thesis chapter 6, ACE's viewer): the simulation drawn in 3D,
 // played at its frame rate times the chosen speed, with play, pause, one frame, the frame
@@ -85,6 +95,26 @@ public:
     // The chosen object (the interaction window's) filling the view.
     void frameObject();
 
+    // Python (viewerpython.cpp; docs/soview.md, "Scripts and the Python console"): aglib's world
+    // drawn and played instead of a scenario, a script run in it on the GUI thread with each of
+    // its frames drawn, and the console's lines run in it. startPython makes the world (with the
+    // script's arguments for cmdline()) and shows it.
+    void startPython(std::filesystem::path script = {}, std::vector<std::string> args = {});
+    // Runs the script given to startPython; its frames come at the play speed (paused, one a
+    // Step) or, unpaced, as fast as they are drawn. It leaves the scene playing on. False when
+    // the script raised (the traceback is in the console, its last line on the status bar).
+    bool runScript();
+    // Headless: the script unpaced, stopped at `frames` (its KeyboardInterrupt is no failure),
+    // then the scene on until nothing walks or interacts or at `frames`. False when it raised.
+    bool runScriptHeadless(std::int64_t frames);
+    void setPaced(bool paced) { paced_ = paced; }
+    // A console line, run as Python's interactive mode runs it; it is drawn as it plays.
+    void runLine(const QString& line);
+    runtime::AgWorld* world() const { return world_; }
+    PythonConsole& console() const { return *console_; }
+    // The scene shown: the scenario's, or the Python world's; null when nothing is open.
+    const runtime::Scene* shownScene() const;
+
     const runtime::ScenarioPlayer& player() const { return *player_; }
     const view::SceneDrawing& drawing() const { return *drawing_; }
     const view::OrbitCamera& camera() const { return camera_; }
@@ -106,8 +136,17 @@ signals:
 
 protected:
     bool eventFilter(QObject* watched, QEvent* event) override;
+    void closeEvent(QCloseEvent* event) override;
 
 private:
+    void createConsole(QMenu* file, QMenu* view);
+    void showWorld();
+    void leaveWorld();
+    void stepWorld();
+    void scriptFrame();
+    void showWorldView();
+    void wake();
+    void reportScript(bool raised, bool stopped, const QString& error);
     void createToolBar();
     void createPanel();
     void showFrame();
@@ -145,6 +184,17 @@ private:
     qint64 simulationNs_ = 0;
     qint64 drawingNs_ = 0;
     std::int64_t framesStepped_ = 0;
+    // Python.
+    std::unique_ptr<PythonSession> python_;
+    runtime::AgWorld* world_ = nullptr;  // the Python world shown, or null (a scenario, or nothing)
+    PythonConsole* console_ = nullptr;
+    QDockWidget* consoleDock_ = nullptr;
+    QEventLoop* waiting_ = nullptr;  // while a script waits for its next frame
+    bool frameDue_ = false;
+    bool paced_ = true;
+    bool headless_ = false;
+    std::int64_t frameLimit_ = -1;
+    std::unique_ptr<runtime::AgView> shownView_;  // the world's view settings last applied
 };
 
 }  // namespace somod::viewer
