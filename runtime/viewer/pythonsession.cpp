@@ -97,6 +97,8 @@ PythonSession::PythonSession(std::filesystem::path script, std::vector<std::stri
     p.err = makeWriter(write(true));
     sys.attr("stdout") = p.out;
     sys.attr("stderr") = p.err;
+    // As in ACE's shell, the functions are at hand without an import.
+    py::exec("from aglib import *", p.globals);
     p.console = py::module_::import("code").attr("InteractiveConsole")(p.globals, "<console>");
 
     runtime::AgWorldOptions options;
@@ -110,6 +112,9 @@ PythonSession::PythonSession(std::filesystem::path script, std::vector<std::stri
 PythonSession::~PythonSession()
 {
     python::releaseWorld();
+    const auto sys = py::module_::import("sys");  // the writers call this session
+    sys.attr("stdout") = sys.attr("__stdout__");
+    sys.attr("stderr") = sys.attr("__stderr__");
     python_->globals.clear();  // what the script made goes with its world
 }
 

@@ -71,6 +71,9 @@ endif()
 # soview, the runtime viewer (docs/soview.md): its window driven as a person would.
 somod_gui_test(soview_test soview_test.cpp)
 target_link_libraries(soview_test PRIVATE somod_viewer)
+# Its scripts and Python console (issue 16).
+somod_gui_test(soviewscript_test soviewscript_test.cpp)
+target_link_libraries(soviewscript_test PRIVATE somod_viewer)
 # Its headless command line: the final state byte for byte sotool play's, and bad files exit 1 with
 # their diagnostics (soview_cli.cmake).
 set(soview_run -DSOVIEW=$<TARGET_FILE:soview> -DXVFB_RUN=${SOMOD_XVFB_RUN})
@@ -96,8 +99,17 @@ add_test(NAME gui.soview.AnInvalidObjectExitsOne
                  -DSCENARIO=${PROJECT_SOURCE_DIR}/tests/invalid/01-command-unknown-part.so
                  "-DEXPECT=01-command-unknown-part.so:21:18: error: command 'open_1' names no part 'drawer2'"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/soview_cli.cmake)
-set_tests_properties(${soview_cli_tests} gui.soview.AMalformedScenarioExitsOne
-                     gui.soview.AnInvalidObjectExitsOne PROPERTIES LABELS gui TIMEOUT 300
+# A script headless: the appendix's walk in circles, and one that raises (exit 1, its traceback).
+add_test(NAME gui.soview.AScriptPlaysHeadless
+         COMMAND ${CMAKE_COMMAND} -DMODE=script ${soview_run} -DSTATUS=0
+                 -DSCRIPT=${PROJECT_SOURCE_DIR}/tests/python/appendix/walk_in_circles.py
+                 -DOUT=${CMAKE_BINARY_DIR}/screenshots "-DEXPECT=" -P ${CMAKE_CURRENT_SOURCE_DIR}/soview_cli.cmake)
+add_test(NAME gui.soview.AScriptThatRaisesExitsOne
+         COMMAND ${CMAKE_COMMAND} -DMODE=script ${soview_run} -DSTATUS=1
+                 -DSCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/data/raises.py -DOUT=${CMAKE_BINARY_DIR}/screenshots/raises
+                 "-DEXPECT=ValueError: vhwalk: vh 3 does not exist" -P ${CMAKE_CURRENT_SOURCE_DIR}/soview_cli.cmake)
+set_tests_properties(${soview_cli_tests} gui.soview.AMalformedScenarioExitsOne gui.soview.AScriptPlaysHeadless
+                     gui.soview.AScriptThatRaisesExitsOne gui.soview.AnInvalidObjectExitsOne PROPERTIES LABELS gui TIMEOUT 300
                      ENVIRONMENT "XDG_RUNTIME_DIR=/tmp/somod-xdg-runtime;QT_LOGGING_RULES=qt.qpa.*=false")
 
 # somod's preview with test actors (issue 15, first part).

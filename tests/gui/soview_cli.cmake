@@ -1,7 +1,9 @@
 # soview's headless command line (docs/soview.md), run by CTest:
 #   MODE=same   : soview SCENARIO --frames N --final-state A and `sotool play SCENARIO` > B give
 #                 the same bytes, and the screenshot is written;
-#   MODE=bad    : soview on a bad SCENARIO exits 1 and prints EXPECT on stderr.
+#   MODE=bad    : soview on a bad SCENARIO exits 1 and prints EXPECT on stderr;
+#   MODE=script : soview --script SCRIPT --frames 400 --screenshot exits STATUS, writes the
+#                 screenshot, and prints EXPECT (on stdout or stderr).
 # Under Xvfb when it is there (XVFB_RUN), with a screen large enough for the window.
 set(soview ${SOVIEW})
 if(XVFB_RUN)
@@ -37,5 +39,19 @@ elseif(MODE STREQUAL "bad")
   string(FIND "${err}" "${EXPECT}" at)
   if(at EQUAL -1)
     message(FATAL_ERROR "soview's stderr does not say '${EXPECT}':\n${err}")
+  endif()
+elseif(MODE STREQUAL "script")
+  file(MAKE_DIRECTORY ${OUT})
+  execute_process(COMMAND ${soview} --script ${SCRIPT} --frames 400 --screenshot ${OUT}/soview-cli-script.png
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL STATUS)
+    message(FATAL_ERROR "soview exited ${rc}, not ${STATUS}: ${out}${err}")
+  endif()
+  string(FIND "${out}${err}" "${EXPECT}" at)
+  if(at EQUAL -1)
+    message(FATAL_ERROR "soview does not say '${EXPECT}':\n${out}${err}")
+  endif()
+  if(NOT EXISTS ${OUT}/soview-cli-script.png)
+    message(FATAL_ERROR "no screenshot")
   endif()
 endif()
