@@ -56,3 +56,11 @@ if(SOMOD_BUILD_GUI)
   target_link_libraries(bench_preview PRIVATE somod_bench_support somod_editor somod::runtime somod::options)
   target_compile_definitions(bench_preview PRIVATE SOMOD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
+
+# aglib (issue 16): a script of 100 actors walking and interacting for 1,000 frames, against the same
+# scenario played by a ScenarioPlayer, in one process (the interpreter embedded, as sotool embeds it).
+if(TARGET somod_aglib)
+  add_executable(bench_aglib bench_aglib.cpp)
+  target_link_libraries(bench_aglib PRIVATE somod_bench_support somod_aglib pybind11::embed somod::runtime somod::options)
+  target_compile_definitions(bench_aglib PRIVATE SOMOD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()
