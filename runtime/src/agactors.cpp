@@ -29,6 +29,16 @@ double degreesOff(const Vector& facing, const Vector& towards)
     return std::acos(std::clamp(facing.dot(towards.normalized()), -1.0, 1.0)) * 180 / pi;
 }
 
+// A clip by name: one vhloadkf loaded, or one the test actor has (resources/actors).
+template <typename Body>
+const actor::KeyframeMotion* clipOf(Body& body, const ActorKit* kit, std::string_view name)
+{
+    const auto clip = body.clips.find(name);
+    if (clip != body.clips.end())
+        return clip->second.get();
+    return kit ? kit->keyframe(name) : nullptr;
+}
+
 }  // namespace
 
 const ActorKit& AgWorld::kit()
@@ -50,6 +60,7 @@ const ActorKit& AgWorld::kit()
 int AgWorld::newActor(std::string name, std::string_view inffile, double px, double pz, double ox, double oz)
 {
     constexpr std::string_view function = "vhnew";
+    outsidePythonFunc(function);
     coordinate(function, "px", px);
     coordinate(function, "pz", pz);
     const double yaw = facing(function, ox, oz).value_or(0) * pi / 180;
@@ -83,6 +94,7 @@ int AgWorld::newActor(std::string name, std::string_view inffile, double px, dou
 void AgWorld::walk(int vh, double px, double pz, double ox, double oz)
 {
     constexpr std::string_view function = "vhwalk";
+    outsidePythonFunc(function);
     coordinate(function, "px", px);
     coordinate(function, "pz", pz);
     const auto yaw = facing(function, ox, oz);
@@ -142,8 +154,10 @@ bool AgWorld::stop(int vh, std::string_view action)
 {
     constexpr std::string_view function = "vhstop";
     auto& body = actor(function, vh);
-    if (action == "walk")
+    if (action == "walk") {
+        outsidePythonFunc(function);
         return scene_->stopWalk(userOf(vh));
+    }
     if (action == "look") {
         const bool looking = body.look.has_value();
         body.look.reset();
@@ -153,8 +167,7 @@ bool AgWorld::stop(int vh, std::string_view action)
     }
     if (!body.articulated || !body.articulated->playing())
         return false;
-    const auto clip = body.clips.find(action);
-    const auto* played = clip != body.clips.end() ? clip->second.get() : kit_->keyframe(action);
+    const auto* played = clipOf(body, kit_.get(), action);
     if (played != body.articulated->playing())
         return false;
     body.articulated->stopPlaying();
@@ -221,19 +234,6 @@ void AgWorld::loadKeyframe(int vh, const std::string& name, const std::filesyste
     slot = std::make_unique<actor::KeyframeMotion>(std::move(*clip));
 }
 
-namespace {
-
-// A clip by name: one vhloadkf loaded, or one the test actor has (resources/actors).
-template <typename Body>
-const actor::KeyframeMotion* clipOf(Body& body, const ActorKit* kit, std::string_view name)
-{
-    const auto clip = body.clips.find(name);
-    if (clip != body.clips.end())
-        return clip->second.get();
-    return kit ? kit->keyframe(name) : nullptr;
-}
-
-}  // namespace
 
 void AgWorld::play(int vh, std::string_view name)
 {

@@ -93,6 +93,7 @@ std::shared_ptr<const Definition> AgWorld::loadDefinition(const std::filesystem:
 int AgWorld::newSmartObject(std::string name, const std::string& file, double px, double pz, double ox, double oz)
 {
     constexpr std::string_view function = "sonew";
+    outsidePythonFunc(function);
     coordinate(function, "px", px);
     coordinate(function, "pz", pz);
     const double yaw = facing(function, ox, oz).value_or(0);
@@ -108,6 +109,7 @@ int AgWorld::newSmartObject(std::string name, const std::string& file, double px
 // An interaction asked for by an actor, or by none (the object alone).
 std::uint32_t AgWorld::ask(std::string_view function, int so, std::optional<int> vh, std::string_view name, int index)
 {
+    outsidePythonFunc(function);
     const auto& object = smartObject(function, "so", so);
     std::optional<std::uint32_t> user;
     if (vh) {
@@ -180,6 +182,7 @@ bool AgWorld::hasOpenInteraction(std::uint32_t user) const
 void AgWorld::wait(int so)
 {
     constexpr std::string_view function = "sowait";
+    outsidePythonFunc(function);
     smartObject(function, "so", so);
     for (std::int64_t frames = 0; interacting(so); ++frames) {
         if (frames >= options_.waitLimit)

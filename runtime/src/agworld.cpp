@@ -25,11 +25,49 @@ AgWorld::AgWorld(AgWorldOptions options) : options_(std::move(options))
     scene.trustPython = options_.trustPython;
     scene.trace = options_.trace;
     if (options_.python)
-        scene.python = [this](std::uint32_t instance, std::string_view call) {
-            current_ = idOfInstance(instance);
-            return options_.python(current_, call);
-        };
-    scene_ = std::make_unique<Scene>(std::move(scene));
+        scene.python = [this](std::uint32_t instance, std::string_view call) { return runPythonFunc(instance, call); };
+    ownScene_ = std::make_unique<Scene>(std::move(scene));
+    scene_ = ownScene_.get();
+}
+
+AgWorld::AgWorld(Scene& scene, AgWorldOptions options) : options_(std::move(options)), scene_(&scene)
+{
+    options_.framesPerSecond = 1 / scene.secondsPerFrame();
+    if (options_.resources.empty())
+        options_.resources = resourceFolder();
+    soPath_ = options_.soPath.empty() ? options_.resources / "templates" : options_.soPath;
+    for (std::uint32_t i = 0; i < scene.instanceCount(); ++i)
+        add(false, i, scene.instance(i).name());
+    for (std::uint32_t i = 0; i < scene.userCount(); ++i) {
+        auto body = std::make_unique<Actor>();
+        body->kinematic = dynamic_cast<KinematicActor*>(&scene.user(i));
+        body->articulated = dynamic_cast<ArticulatedActor*>(&scene.user(i));
+        if (!body->kinematic && !body->articulated)
+            continue;
+        body->speed = body->kinematic ? body->kinematic->speed() : body->articulated->speed();
+        add(true, i, scene.user(i).name(), std::move(body));
+    }
+}
+
+std::optional<std::string> AgWorld::runPythonFunc(std::uint32_t instance, std::string_view call)
+{
+    if (!options_.python)
+        return "no Python interpreter is available";
+    current_ = idOfInstance(instance);
+    inPythonFunc_ = true;
+    struct Leave {
+        bool& flag;
+        ~Leave() { flag = false; }
+    } leave{inPythonFunc_};
+    return options_.python(current_, call);
+}
+
+void AgWorld::outsidePythonFunc(std::string_view function) const
+{
+    if (inPythonFunc_)
+        refuse(function,
+               "cannot be called from a PythonFunc: it would change the simulation in the middle of a frame",
+               AgError::Kind::Runtime);
 }
 
 AgWorld::~AgWorld() = default;
@@ -44,6 +82,7 @@ std::string AgWorld::commandLine() const
 
 void AgWorld::update(std::int64_t frames)
 {
+    outsidePythonFunc("update");
     if (frames < 0)
         refuse("update", "n must be 0 or more, not " + std::to_string(frames));
     for (std::int64_t i = 0; i < frames; ++i) {
@@ -208,6 +247,7 @@ void AgWorld::setPlace(int vo, double x, double z, double ox, double oz, std::op
         coordinate(function, "y", *y);
     finite(function, "oy", oy);
     const auto yaw = facing(function, ox, oz);
+    outsidePythonFunc(function);
     const auto& e = entry(function, "vo", vo);
     const Vector position(x, y.value_or(currentY_), z);
     const double degrees = yaw.value_or(objectYaw(e) * 180 / pi);

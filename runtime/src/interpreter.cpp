@@ -425,8 +425,8 @@ bool Scene::execute(Thread& thread, const CompiledInstruction& ins)
     case Op::Pause: return wait(Wait::Pause, static_cast<std::uint32_t>(frame_));
     case Op::PythonFunc:
         if (options_.trustPython && options_.python) {
-            if (!options_.python(thread.instance, text(0))) {
-                fail(thread, "PythonFunc " + std::string(text(0)) + " failed");
+            if (auto error = options_.python(thread.instance, text(0))) {
+                fail(thread, std::move(*error));
                 return false;
             }
         } else {

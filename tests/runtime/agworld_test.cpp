@@ -283,7 +283,7 @@ TEST(AgWorld, APythonFuncTellsWhichObjectCalled)
     std::vector<std::string> calls;
     options.python = [&](int so, std::string_view call) {
         calls.push_back(std::to_string(so) + " " + std::string(call));
-        return true;
+        return std::nullopt;
     };
     AgWorld world(options);
     EXPECT_EQ(world.current(), -1);
@@ -293,6 +293,55 @@ TEST(AgWorld, APythonFuncTellsWhichObjectCalled)
     world.wait(greeter);
     EXPECT_EQ(world.current(), greeter);
     EXPECT_EQ(calls, std::vector<std::string>{"1 print('hello')"});
+}
+
+// Inside a PythonFunc the world reads, but what would change the scene mid-frame is refused.
+TEST(AgWorld, APythonFuncCannotChangeTheSimulation)
+{
+    auto options = inObjects();
+    options.trustPython = true;
+    AgWorld* self = nullptr;
+    std::vector<std::string> refusals;
+    options.python = [&](int so, std::string_view) -> std::optional<std::string> {
+        refusals.push_back(refusal([&] { self->update(); }, AgError::Kind::Runtime));
+        refusals.push_back(refusal([&] { self->exec(so); }, AgError::Kind::Runtime));
+        refusals.push_back(refusal([&] { self->newActor("ann", "SOLID"); }, AgError::Kind::Runtime));
+        EXPECT_EQ(self->variable(so, -1, "after"), 0);
+        return std::nullopt;
+    };
+    AgWorld world(options);
+    self = &world;
+    const int greeter = world.newSmartObject("greeter", "python.so");
+    world.exec(greeter);
+    world.wait(greeter);
+    EXPECT_FALSE(world.inPythonFunc());
+    EXPECT_EQ(world.variable(greeter, -1, "after"), 1);
+    const std::string why = ": cannot be called from a PythonFunc: it would change the simulation in the middle of a frame";
+    EXPECT_EQ(refusals, (std::vector<std::string>{"update" + why, "soexec" + why, "vhnew" + why}));
+}
+
+// A world over a scene another owns: its instances, then its actors, in order.
+TEST(AgWorld, AViewOfASceneNumbersItsObjectsThenItsActors)
+{
+    auto options = inObjects();
+    AgWorld owner(options);
+    owner.newActor("bob", "SOLID", 100, 200);
+    owner.newSmartObject("greeter", "python.so");
+    int called = -2;
+    options.python = [&](int so, std::string_view) -> std::optional<std::string> {
+        called = so;
+        return std::nullopt;
+    };
+    AgWorld view(owner.scene(), options);
+    EXPECT_EQ(view.objectCount(), 2);
+    EXPECT_EQ(view.find("greeter"), 0);
+    EXPECT_EQ(view.find("bob"), 1);
+    EXPECT_TRUE(view.isActor(1));
+    EXPECT_EQ(view.place(1).x, 100);
+    EXPECT_EQ(view.current(), -1);
+    EXPECT_EQ(view.runPythonFunc(0, "f()"), std::nullopt);
+    EXPECT_EQ(called, 0);
+    EXPECT_EQ(view.current(), 0);
 }
 
 TEST(AgWorld, PerceptionIsRangeAndFieldOfViewAroundTheFacing)

@@ -256,7 +256,7 @@ TEST(Interpreter, PythonFuncIsSkippedUnlessTrusted)
     options.trustPython = true;
     options.python = [&](std::uint32_t, std::string_view call) {
         calls.emplace_back(call);
-        return true;
+        return std::nullopt;
     };
     Scene trusted(options);
     const auto object = trusted.place(definition, "o", Vector::Zero(), 0);
@@ -264,6 +264,25 @@ TEST(Interpreter, PythonFuncIsSkippedUnlessTrusted)
     runUntilIdle(trusted);
     EXPECT_EQ(calls, std::vector<std::string>{"print('hello')"});
     EXPECT_TRUE(trusted.notes().empty());
+}
+
+// The error a PythonFunc's call returns is its request's reason; the plan goes no further.
+TEST(Interpreter, AFailedPythonFuncFailsItsRequestWithTheError)
+{
+    const auto definition = plans("BEHAVIOR py\n  PythonFunc 1/0\n  SetVar result one\nEND\n");
+    SceneOptions options;
+    options.trustPython = true;
+    options.python = [](std::uint32_t, std::string_view) -> std::optional<std::string> {
+        return "ZeroDivisionError: division by zero";
+    };
+    Scene scene(options);
+    const auto object = scene.place(definition, "o", Vector::Zero(), 0);
+    const auto id = request(scene, object, "py");
+    runUntilIdle(scene);
+    EXPECT_EQ(scene.requestState(id).status, RequestStatus::Failed);
+    EXPECT_EQ(scene.requestState(id).reason, "ZeroDivisionError: division by zero");
+    EXPECT_EQ(variable(scene, object, "result"), 0);
+    EXPECT_TRUE(scene.notes().empty());
 }
 
 TEST(Interpreter, UserPropertiesAreLowerCaseAndCounted)

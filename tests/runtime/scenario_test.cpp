@@ -417,7 +417,7 @@ TEST(ScenarioTrace, PythonFuncRunsOnlyWhenTrusted)
         options.trustPython = true;
         options.python = [&](std::uint32_t, std::string_view call) {
             calls.emplace_back(call);
-            return true;
+            return std::nullopt;
         };
         Recorded r("python_skipped", options);
         ASSERT_TRUE(r.player);

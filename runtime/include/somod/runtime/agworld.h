@@ -49,9 +49,10 @@ struct AgWorldOptions {
     double framesPerSecond = 25;
     std::int64_t waitLimit = 15000;      // the frames sowait plays at most (10 minutes at 25 Hz)
     bool trustPython = false;            // PythonFunc may run (sotool script --trust)
-    // Runs a PythonFunc's call for smart object `so`; false fails its request. Without it,
-    // PythonFunc is skipped and reported, trusted or not.
-    std::function<bool(int so, std::string_view call)> python;
+    // Runs a PythonFunc's call for smart object `so` (sogetcur() is `so` meanwhile): nothing when
+    // it ran, or the reason its request fails. Without it, PythonFunc is skipped and reported,
+    // trusted or not.
+    std::function<std::optional<std::string>(int so, std::string_view call)> python;
     // Called every 25 frames of a long call (update, sowait); it may throw to cut the call short
     // (Python's Ctrl-C).
     std::function<void()> poll;
@@ -100,6 +101,11 @@ struct AgView {
 class AgWorld {
 public:
     explicit AgWorld(AgWorldOptions options = {});
+    // A world over a scene another owns (sotool play's, a viewer's), which must outlive it: the
+    // scene's instances, then its actors (kinematic or articulated; other users are left out),
+    // become ids 0, 1, ... The scene's own python hook is to call runPythonFunc; trustPython and
+    // framesPerSecond are the scene's.
+    AgWorld(Scene& scene, AgWorldOptions options);
     ~AgWorld();
     AgWorld(const AgWorld&) = delete;
     AgWorld& operator=(const AgWorld&) = delete;
@@ -156,6 +162,12 @@ public:
     // soexec, the object alone: index -1 takes the name, no name the first available interaction.
     std::uint32_t exec(int so, int index = -1, std::string_view name = {});
     int current() const { return current_; }       // sogetcur: -1 until a PythonFunc runs
+    // Runs a PythonFunc's call of an instance with options().python: what the scene's hook does.
+    // While it runs, sogetcur() is the caller, and the calls that change the simulation (update,
+    // sowait, vhnew, sonew, sointeract, soexec, vosetpos, vhwalk, vhstop 'walk') are refused:
+    // the scene is in the middle of a frame.
+    std::optional<std::string> runPythonFunc(std::uint32_t instance, std::string_view call);
+    bool inPythonFunc() const { return inPythonFunc_; }
     int interactionCount(int so) const;            // sonumbhs
     const std::string& interactionName(int so, int index) const;  // sobhname
     int variableCount(int so) const;               // sonumvars
@@ -205,6 +217,7 @@ private:
     std::uint32_t ask(std::string_view function, int so, std::optional<int> vh, std::string_view name, int index);
     bool hasOpenInteraction(std::uint32_t user) const;
     void step();
+    void outsidePythonFunc(std::string_view function) const;
     void avoidCollisions();
     Vector objectPosition(const Entry& entry) const;
     // A part's or a joint's frame in the world, and its parent's (the object's placement for a root).
@@ -212,7 +225,8 @@ private:
     double objectYaw(const Entry& entry) const;
 
     AgWorldOptions options_;
-    std::unique_ptr<Scene> scene_;
+    std::unique_ptr<Scene> ownScene_;
+    Scene* scene_ = nullptr;  // ownScene_, or the one viewed
     std::vector<Entry> entries_;
     std::map<std::string, int, std::less<>> byName_;
     std::vector<int> idOfInstance_, idOfUser_;
@@ -222,6 +236,7 @@ private:
     std::filesystem::path soPath_;
     double currentY_ = 0;
     int current_ = -1;
+    bool inPythonFunc_ = false;
     bool useLook_ = true;
     AgAvoidance avoidance_;
     AgView view_;

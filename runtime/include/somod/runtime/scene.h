@@ -41,6 +41,10 @@ struct RequestState {
     bool ended_() const { return status != RequestStatus::Waiting && status != RequestStatus::Running; }
 };
 
+// Runs a PythonFunc's text for the instance whose plan calls it: nothing when it ran, or why it
+// failed (the Python exception, or the time budget it ran over).
+using PythonHook = std::function<std::optional<std::string>(std::uint32_t instance, std::string_view call)>;
+
 struct SceneOptions {
     double framesPerSecond = 25;
     // A thread that runs more local instructions than this in one frame is stopped: an
@@ -52,9 +56,10 @@ struct SceneOptions {
     double reachToleranceMm = 50;
     // PythonFunc runs only when the file is trusted and the application gives an
     // interpreter; otherwise it is skipped and reported. The interpreter is given the instance
-    // whose plan calls and the call's text; false fails the request.
+    // whose plan calls and the call's text; an error it returns ("ZeroDivisionError: division
+    // by zero") fails the request with that reason.
     bool trustPython = false;
-    std::function<bool(std::uint32_t instance, std::string_view call)> python;
+    PythonHook python;
     TraceSink* trace = nullptr;
 };
 
