@@ -46,6 +46,7 @@ somod_test(runtime_tests unit
 
 if(SOMOD_BUILD_SOTOOL)
   add_subdirectory(sotool)
+  add_subdirectory(python)
 endif()
 if(SOMOD_BUILD_GUI)
   add_subdirectory(gui)

@@ -9,7 +9,7 @@ find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module Devel
 set(PYBIND11_FINDPYTHON ON)
 find_package(pybind11 2.10 CONFIG REQUIRED GLOBAL)  # Debian's pybind11-dev; sotool links it too
 
-add_library(somod_aglib STATIC aglib.cpp)
+add_library(somod_aglib STATIC aglib.cpp pythonfunc.cpp)
 target_include_directories(somod_aglib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(somod_aglib PUBLIC somod::runtime pybind11::headers Python::Module
                       PRIVATE somod::options)

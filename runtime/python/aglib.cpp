@@ -285,6 +285,11 @@ void configureWorld(runtime::AgWorldOptions options)
     current.reset();
 }
 
+void adoptWorld(std::unique_ptr<runtime::AgWorld> world)
+{
+    current = std::move(world);
+}
+
 void releaseWorld()
 {
     current.reset();
@@ -314,6 +319,11 @@ void defineAglib(py::module_& m)
     });
     const auto none = [] { return py::object(py::none()); };
     using A = const Arguments&;
+    // What a PythonFunc's time budget raises (pythonfunc.cpp): not an Exception, so that
+    // `except Exception` lets it through.
+    m.attr("PythonFuncTimeout") = py::reinterpret_steal<py::object>(PyErr_NewExceptionWithDoc(
+        "aglib.PythonFuncTimeout", "Raised into a PythonFunc that runs over its time budget.", PyExc_BaseException,
+        nullptr));
 
     // The simulation.
     define(m, "cmdline", "", "s = cmdline(): the arguments after the script's name, joined by spaces.",
@@ -335,6 +345,8 @@ void defineAglib(py::module_& m)
                return none();
            });
     define(m, "reset", "", "reset(): a new empty world with the same arguments (not in ACE).", [none](A) {
+        if (current && current->inPythonFunc())
+            throw AgError(AgError::Kind::Runtime, "reset: cannot be called from a PythonFunc: its world is running it");
         current.reset();
         world();
         return none();

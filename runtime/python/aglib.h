@@ -5,6 +5,7 @@
 // sotool (sotool script; later the shells and PythonFunc). Each is a few lines calling AgWorld.
 
 #include <filesystem>
+#include <memory>
 
 #include "pybind.h"
 
@@ -23,6 +24,8 @@ runtime::AgWorld* existingWorld();
 // Options for the worlds to come (aglib's reset() makes a new one with them); the current world,
 // if any, is dropped.
 void configureWorld(runtime::AgWorldOptions options);
+// Makes `world` the current one (a view of sotool play's scene, for its PythonFuncs).
+void adoptWorld(std::unique_ptr<runtime::AgWorld> world);
 // Drops the current world (before the interpreter ends: it may hold Python callbacks).
 void releaseWorld();
 // Where the data is when the options do not say (the extension module's own prefix).
