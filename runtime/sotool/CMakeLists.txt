@@ -12,6 +12,7 @@ add_executable(sotool
   commandscript.cpp
   commandvalidate.cpp
   helpformat.cpp
+  trustedpython.cpp
 )
 target_link_libraries(sotool PRIVATE somod::runtime nlohmann_json::nlohmann_json somod::options)
 # The command line's parsing and help: CLI11, header only (Debian's libcli11-dev).

@@ -7,6 +7,7 @@
 #include "cli11.h"
 #include "command.h"
 #include "somod/runtime/scenario.h"
+#include "trustedpython.h"
 
 namespace somod::cli {
 namespace {
@@ -52,12 +53,21 @@ int play(const PlayOptions& options)
     runtime::SceneOptions sceneOptions;
     sceneOptions.trace = trace.get();
     sceneOptions.trustPython = options.trust;
+    // Only a trusted play starts Python. Made before the player, it ends after the scene whose
+    // hook calls it (its view of the scene reads nothing once the play is over).
+    std::unique_ptr<TrustedPython> python;
+    if (options.trust) {
+        python = std::make_unique<TrustedPython>();
+        sceneOptions.python = python->hook();
+    }
     runtime::ScenarioPlayer player(std::move(*scenario), sceneOptions);
     player.useActors(options.actors);
     const bool loaded = player.load(sink);
     print(std::cerr, sink.take());
     if (!loaded)
         return failure;
+    if (python)
+        python->view(player.scene());
     player.play(options.frames);
     for (const auto& note : player.scene().notes())
         std::cerr << "sotool: " << note << '\n';
@@ -98,8 +108,8 @@ Command playCommand(CLI::App& sotool)
         ->check(expects("takes 'kinematic' or 'articulated'",
                         [](const std::string& kind) { return kind == "kinematic" || kind == "articulated"; }));
     command->add_flag("--trust", options->trust,
-                      "let the scenario's PythonFunc instructions run (there is no Python interpreter yet, so each "
-                      "is reported instead)");
+                      "let the scenario's PythonFunc instructions run, in the Python interpreter built into sotool "
+                      "with aglib (what they print goes to standard error); without it each is skipped and reported");
     command->footer(
         "It plays until every request has ended and only object control is left, or until the frames run out "
         "(the scenario's \"frames\", or --frames). The scenario format, the final state and the trace are "

@@ -8,6 +8,7 @@
 #include "cli.h"
 #include "cli11.h"
 #include "command.h"
+#include "pythonfunc.h"
 
 PYBIND11_EMBEDDED_MODULE(aglib, module)
 {
@@ -63,6 +64,8 @@ int runScript(const ScriptOptions& options)
         world.args = options.args;
         world.scriptFolder = folder;
         world.trustPython = options.trust;
+        if (options.trust)
+            world.python = python::pythonFuncHook();
         python::configureWorld(std::move(world));
         py::object globals = py::module_::import("__main__").attr("__dict__");
         py::eval_file(options.file, globals);
@@ -89,8 +92,8 @@ Command scriptCommand(CLI::App& sotool)
     auto options = std::make_shared<ScriptOptions>();
     auto* command = sotool.add_subcommand("script", "run an aglib script (Python) headless");
     command->add_flag("--trust", options->trust,
-                      "let the objects' PythonFunc instructions run (they are reported as skipped for now: the "
-                      "interpreter does not run them yet)");
+                      "let the objects' PythonFunc instructions run, each with aglib and the script's names, "
+                      "sogetcur() giving the calling object, within 100 ms; without it each is skipped and reported");
     command->add_option("FILE.py", options->file, "the script; it imports aglib (thesis appendix 10.3)")->required();
     command->add_option("ARGS", options->args,
                         "the script's own arguments, options too: cmdline() returns them joined by spaces, and "

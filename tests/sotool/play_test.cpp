@@ -209,9 +209,9 @@ TEST_F(Play, ReportsASkippedPythonFuncOnStandardError)
     const auto skipped = run("play " + scenario);
     EXPECT_EQ(skipped.exit, 0);
     EXPECT_EQ(skipped.err, "sotool: py: PythonFunc 'print('hello')' skipped: the file is not trusted\n");
-    const auto trusted = run("play --trust " + scenario);
+    const auto trusted = run("play --trust " + scenario);  // it runs, printing on standard error
     EXPECT_EQ(trusted.exit, 0);
-    EXPECT_EQ(trusted.err, "sotool: py: PythonFunc 'print('hello')' skipped: no Python interpreter is available\n");
+    EXPECT_EQ(trusted.err, "hello\n");
 }
 
 // What is wrong with one trace line, by the keys and kinds of SPEC.md section 7; empty if nothing.
