@@ -22,7 +22,7 @@ def test_every_function_is_called_by_a_test():
     for test in pathlib.Path(__file__).parent.glob("test_*.py"):
         called |= set(re.findall(r"\bag\.(\w+)\b", test.read_text()))
     assert public - called == set()
-    assert len(public) == 44  # the 43 of the issue and reset()
+    assert len(public) == 45  # the 43 of the issue, reset() and PythonFuncTimeout
 
 
 def test_cmdline_is_the_arguments_after_the_script(ag):

@@ -102,6 +102,11 @@ def test_behaviors_and_variables_are_counted_and_named(ag):
     refused(ValueError, "sonumvars: so -3 does not exist (the ids are 0 to 0)", ag.sonumvars, -3)
 
 
+def test_a_pythonfuncs_budget_raises_what_except_exception_lets_through(ag):
+    assert issubclass(ag.PythonFuncTimeout, BaseException)
+    assert not issubclass(ag.PythonFuncTimeout, Exception)
+
+
 def test_sogetcur_is_none_until_a_pythonfunc_runs(ag):
     ag.sopath(str(OBJECTS))
     greeter = ag.sonew("greeter", "python.so")
