@@ -9,6 +9,7 @@ add_library(somod_common
   src/planblocks.cpp
   src/references.cpp
   src/resourcefolder.cpp
+  src/sha256.cpp
   src/smartobject.cpp
   src/transform.cpp
   src/utf8.cpp

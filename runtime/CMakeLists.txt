@@ -15,6 +15,7 @@ add_library(somod_runtime
   src/scenariowriter.cpp
   src/scene.cpp
   src/trace.cpp
+  src/truststore.cpp
   src/user.cpp
 )
 add_library(somod::runtime ALIAS somod_runtime)

@@ -25,6 +25,7 @@ somod_test(common_tests unit
   common/numbers_test.cpp
   common/planblocks_test.cpp
   common/references_test.cpp
+  common/sha256_test.cpp
   common/subject_test.cpp
   common/validator_test.cpp
   LIBS somod::formats)
@@ -69,6 +70,7 @@ endif()
 # The runtime's instructions, scheduler, animation and users, one point at a time.
 somod_test(runtime_unit_tests unit
   runtime/agworld_test.cpp
+  runtime/truststore_test.cpp
   runtime/directinteraction_test.cpp
   runtime/interpreter_test.cpp
   runtime/motion_test.cpp
