@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "cli.h"
+#include "pythonfunc.h"
 
 PYBIND11_EMBEDDED_MODULE(aglib, module)
 {
@@ -49,6 +50,8 @@ int runPython(const PythonRun& run, const std::function<int(py::object& globals)
         runtime::AgWorldOptions world;
         world.args = run.args;
         world.trustPython = run.trust;
+        if (run.trust)  // a trusted script's PythonFuncs run in this interpreter (docs/aglib.md)
+            world.python = python::pythonFuncHook();
         world.scriptFolder = std::filesystem::current_path(error);
         if (!run.file.empty()) {
             world.scriptFolder = std::filesystem::absolute(run.file, error).parent_path();

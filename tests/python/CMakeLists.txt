@@ -1,3 +1,8 @@
+# PythonFunc run in the embedded interpreter (runtime/python/pythonfunc.h): GoogleTest.
+somod_test(python_tests unit
+  pythonfunc_test.cpp
+  LIBS somod_aglib pybind11::embed)
+
 # aglib from Python (issue 16, docs/aglib.md): Debian's pytest on the build tree's module and on
 # sotool script, one CTest test a file.
 execute_process(COMMAND ${SOMOD_PYTHON_EXECUTABLE} -c "import pytest" RESULT_VARIABLE no_pytest

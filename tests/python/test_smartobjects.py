@@ -102,10 +102,15 @@ def test_behaviors_and_variables_are_counted_and_named(ag):
     refused(ValueError, "sonumvars: so -3 does not exist (the ids are 0 to 0)", ag.sonumvars, -3)
 
 
+def test_a_pythonfuncs_budget_raises_what_except_exception_lets_through(ag):
+    assert issubclass(ag.PythonFuncTimeout, BaseException)
+    assert not issubclass(ag.PythonFuncTimeout, Exception)
+
+
 def test_sogetcur_is_none_until_a_pythonfunc_runs(ag):
     ag.sopath(str(OBJECTS))
     greeter = ag.sonew("greeter", "python.so")
     ag.soexec(greeter)
     ag.sowait(greeter)
-    assert ag.sogetcur() == -1  # PythonFunc is reported as skipped for now
+    assert ag.sogetcur() == -1  # plain python3's world trusts no file: PythonFunc is skipped
     assert ag.sogetvar(greeter, -1, "after") == 1

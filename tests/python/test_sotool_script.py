@@ -48,13 +48,12 @@ def test_unusable_calls_exit_2(tmp_path):
         "sotool: script: cannot read nothing.py: there is no such file\n")
 
 
-def test_trust_is_kept_for_pythonfunc(tmp_path):
+def test_trust_lets_pythonfunc_run(tmp_path):
     script = write(tmp_path, "greet.py", f"from aglib import *\nsopath({str(OBJECTS)!r})\n"
                                          "so = sonew('greeter', 'python.so')\nsoexec(so)\nsowait(so)\n")
     assert sotool("script", script, cwd=tmp_path) == (
         0, "", "sotool: greeter: PythonFunc 'print('hello')' skipped: the file is not trusted\n")
-    assert sotool("script", "--trust", script, cwd=tmp_path) == (
-        0, "", "sotool: greeter: PythonFunc 'print('hello')' skipped: no Python interpreter is available\n")
+    assert sotool("script", "--trust", script, cwd=tmp_path) == (0, "hello\n", "")
 
 
 def test_the_scripts_folder_is_searched_for_objects_and_modules(tmp_path):
