@@ -4,6 +4,8 @@
 // argument's names (pybind11 names only the function and lists its signatures).
 #include "aglib.h"  // first: pybind11 before the standard containers (pybind.h)
 
+#include <algorithm>
+#include <array>
 #include <climits>
 #include <filesystem>
 #include <memory>
@@ -21,26 +23,40 @@ namespace {
 
 using runtime::AgError;
 
-// The arguments of one call, against the parameters of a signature such as "vh px pz | ox oz"
-// (those after '|' may be left out). Values are borrowed from the call's args and kwargs.
-class Arguments {
-public:
-    Arguments(std::string_view function, std::string_view signature, const py::args& args, const py::kwargs& kwargs)
-        : function_(function)
+// A signature such as "vh px pz | ox oz" (those after '|' may be left out), taken apart once when
+// the function is defined rather than at every call (scripts call vhwalking for every actor
+// every frame).
+struct Signature {
+    std::vector<std::string> names;
+    std::size_t required = 0;
+
+    explicit Signature(std::string_view signature)
     {
+        required = std::string_view::npos;
         std::size_t start = 0;
         while (start < signature.size()) {
             const auto end = std::min(signature.find(' ', start), signature.size());
             const auto word = signature.substr(start, end - start);
             if (word == "|")
-                required_ = names_.size();
+                required = names.size();
             else if (!word.empty())
-                names_.emplace_back(word);
+                names.emplace_back(word);
             start = end + 1;
         }
-        if (required_ == npos)
-            required_ = names_.size();
-        values_.assign(names_.size(), nullptr);
+        if (required == std::string_view::npos)
+            required = names.size();
+    }
+};
+
+// The arguments of one call, against its function's signature. Values are borrowed from the
+// call's args and kwargs.
+class Arguments {
+public:
+    static constexpr std::size_t maxArguments = 12;  // setcamera has 9
+
+    Arguments(std::string_view function, const Signature& signature, const py::args& args, const py::kwargs& kwargs)
+        : function_(function), names_(signature.names), required_(signature.required)
+    {
         if (args.size() > names_.size())
             refuse(AgError::Kind::Type, "takes at most " + std::to_string(names_.size()) + " arguments (" +
                                             std::to_string(args.size()) + " given): " + usage());
@@ -159,8 +175,6 @@ public:
     }
 
 private:
-    static constexpr std::size_t npos = std::string_view::npos;
-
     [[noreturn]] void refuse(AgError::Kind kind, const std::string& message) const
     {
         throw AgError(kind, std::string(function_) + ": " + message);
@@ -196,9 +210,9 @@ private:
     }
 
     std::string_view function_;
-    std::vector<std::string> names_;
-    std::size_t required_ = npos;
-    std::vector<PyObject*> values_;
+    const std::vector<std::string>& names_;
+    std::size_t required_;
+    std::array<PyObject*, maxArguments> values_{};  // null: not given
 };
 
 std::optional<runtime::AgWorldOptions> configured;
@@ -250,10 +264,13 @@ py::list rows(const runtime::Affine& matrix)
 template <typename Body>
 void define(py::module_& module, const char* name, const char* signature, const char* doc, Body body)
 {
+    auto parsed = std::make_shared<const Signature>(signature);
+    if (parsed->names.size() > Arguments::maxArguments)
+        throw std::logic_error(std::string(name) + ": more arguments than Arguments holds");
     module.def(
         name,
-        [name, signature, body](const py::args& args, const py::kwargs& kwargs) -> py::object {
-            const Arguments a(name, signature, args, kwargs);
+        [name, parsed, body](const py::args& args, const py::kwargs& kwargs) -> py::object {
+            const Arguments a(name, *parsed, args, kwargs);
             return body(a);
         },
         doc);

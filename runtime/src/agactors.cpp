@@ -101,17 +101,19 @@ void AgWorld::walk(int vh, double px, double pz, double ox, double oz)
     const auto user = actorEntry(function, "vh", vh).index;
     if (!hasOpenInteraction(user))
         scene_->stopWalk(user);
-    open_.push_back(scene_->walk(user, {px, currentY_, pz}, yaw));
+    opened(scene_->walk(user, {px, currentY_, pz}, yaw));
 }
 
 bool AgWorld::walking(int vh) const
 {
     const auto& e = actorEntry("vhwalking", "vh", vh);
-    const bool asked = std::any_of(open_.begin(), open_.end(), [&](std::uint32_t request) {
+    if (e.body->bodyWalking())
+        return true;
+    const auto& open = openOf(e.index);
+    return std::any_of(open.begin(), open.end(), [&](std::uint32_t request) {
         const auto& state = scene_->requestState(request);
         return !state.ended_() && state.walkTo && state.user.value_or(none) == e.index;
     });
-    return asked || e.body->bodyWalking();
 }
 
 void AgWorld::setWalkSpeed(int vh, double linear, double angular)

@@ -145,7 +145,7 @@ std::uint32_t AgWorld::ask(std::string_view function, int so, std::optional<int>
     const auto request = scene_->request(object.index, behavior, user, error);
     if (!request)
         refuse(function, error);
-    open_.push_back(*request);
+    opened(*request);
     return *request;
 }
 
@@ -164,7 +164,8 @@ bool AgWorld::interacting(int so, int vh) const
     constexpr std::string_view function = "sointeracting";
     const auto instance = smartObject(function, "so", so).index;
     const std::uint32_t user = vh == -1 ? none : actorEntry(function, "vh", vh).index;
-    return std::any_of(open_.begin(), open_.end(), [&](std::uint32_t request) {
+    const auto& open = user == none ? open_ : openOf(user);
+    return std::any_of(open.begin(), open.end(), [&](std::uint32_t request) {
         const auto& state = scene_->requestState(request);
         return !state.ended_() && !state.walkTo && state.instance == instance &&
                (user == none || state.user.value_or(none) == user);
@@ -173,7 +174,8 @@ bool AgWorld::interacting(int so, int vh) const
 
 bool AgWorld::hasOpenInteraction(std::uint32_t user) const
 {
-    return std::any_of(open_.begin(), open_.end(), [&](std::uint32_t request) {
+    const auto& open = openOf(user);
+    return std::any_of(open.begin(), open.end(), [&](std::uint32_t request) {
         const auto& state = scene_->requestState(request);
         return !state.ended_() && !state.walkTo && state.user.value_or(none) == user;
     });

@@ -99,9 +99,28 @@ void AgWorld::step()
     if (avoidance_.on)
         avoidCollisions();
     scene_->step();
-    std::erase_if(open_, [this](std::uint32_t request) { return scene_->requestState(request).ended_(); });
+    const auto ended = [this](std::uint32_t request) { return scene_->requestState(request).ended_(); };
+    std::erase_if(open_, ended);
+    for (auto& open : openByUser_)
+        std::erase_if(open, ended);
     if (options_.onFrame)
         options_.onFrame();
+}
+
+void AgWorld::opened(std::uint32_t request)
+{
+    open_.push_back(request);
+    if (const auto user = scene_->requestState(request).user) {
+        if (*user >= openByUser_.size())
+            openByUser_.resize(*user + 1);
+        openByUser_[*user].push_back(request);
+    }
+}
+
+const std::vector<std::uint32_t>& AgWorld::openOf(std::uint32_t user) const
+{
+    static const std::vector<std::uint32_t> nothing;
+    return user < openByUser_.size() ? openByUser_[user] : nothing;
 }
 
 std::int64_t AgWorld::lastFrame() const

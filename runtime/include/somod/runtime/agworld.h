@@ -237,6 +237,11 @@ private:
     std::map<std::filesystem::path, std::shared_ptr<const Definition>> definitions_;
     std::shared_ptr<const ActorKit> kit_;
     std::vector<std::uint32_t> open_;  // requests made that have not ended
+    // The same by the scene's user (requests made for no user are in open_ only): what vhwalking
+    // and sointeracting ask each frame for each actor, without a look at every other's requests.
+    std::vector<std::vector<std::uint32_t>> openByUser_;
+    void opened(std::uint32_t request);
+    const std::vector<std::uint32_t>& openOf(std::uint32_t user) const;
     std::filesystem::path soPath_;
     double currentY_ = 0;
     int current_ = -1;
