@@ -91,11 +91,7 @@ PreviewPanel::PreviewPanel(view::ObjectView* view, QWidget* parent) : QWidget(pa
     monitor_ = new PlanMonitor(this);
     timer_ = new QTimer(this);
     timer_->setInterval(40);  // the scenario's 25 frames a second
-    connect(timer_, &QTimer::timeout, this, [this] {
-        session_.step();
-        stopAtBreakpoint();
-        show();
-    });
+    connect(timer_, &QTimer::timeout, this, &PreviewPanel::step);
     connect(actors_, &QSpinBox::valueChanged, this, [this](int count) {
         pause();
         session_.setActorCount(count);

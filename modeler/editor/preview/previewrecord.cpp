@@ -158,12 +158,11 @@ void PreviewRecord::write(const runtime::TraceRecord& record)
         event.request = record.request;
         event.error = event.kind != Event::Kind::Stopped;
         event.message = std::string(record.status) + (record.reason.empty() ? std::string() : ": " + std::string(record.reason));
-        // The instruction its thread was at, from the request's row.
-        for (const auto& row : requests_)
-            if (row.request == record.request && !row.spans.empty()) {
-                event.behavior = row.spans.back().behavior;
-                event.instruction = row.spans.back().instruction;
-            }
+        // The instruction its thread was at, from the request's row (row r is request r).
+        if (record.request < requests_.size() && !requests_[record.request].spans.empty()) {
+            event.behavior = requests_[record.request].spans.back().behavior;
+            event.instruction = requests_[record.request].spans.back().instruction;
+        }
         eventsNow_.push_back(std::move(event));
     } else if (record.event == "python_skipped") {
         Event event;
